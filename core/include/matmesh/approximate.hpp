@@ -1,0 +1,21 @@
+// Approximation of free-form curves by lines and circular arcs (biarcs), paper 3.2 and its reference
+// [38]: the MAT needs lines, arcs and reflex vertices only.
+#pragma once
+
+#include <matmesh/shape.hpp>
+
+namespace matmesh {
+
+/// Default curve tolerance, relative to the shape's bounding-box diagonal.
+constexpr double kDefaultCurveTolerance = 1e-4;
+
+/// Lines and arcs within Hausdorff distance `tolerance` (absolute) of the curve, from its start to its
+/// end, tangent-continuous wherever the curve is (G1 joints inside smooth spans, breaks kept at
+/// corners), with few pieces. Degenerate (collinear) spans become lines.
+std::vector<Element> approximateCurve(const Nurbs& curve, double tolerance);
+
+/// Every curve of every loop replaced by its approximation; lines and arcs are kept. `tolerance` is
+/// relative to the shape's bounding-box diagonal.
+Shape approximateCurves(const Shape& shape, double tolerance = kDefaultCurveTolerance);
+
+}  // namespace matmesh

@@ -1,0 +1,56 @@
+// Readers and writers (the only place that touches files). Each reader gives regions or throws
+// io::Error with one line "FILE: what, where" (line or byte of the file, or loop and element).
+#pragma once
+
+#include <matmesh/shape.hpp>
+#include <matmesh/validate.hpp>
+
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace matmesh::io {
+
+/// Bad input or an I/O failure; what() is "FILE: what, where" (the CLI prefixes "error: ").
+struct Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// What a reader found: closed loops (any orientation) and how they nest into regions. JSON input
+/// states its regions explicitly and fills `regions` instead of `loops`.
+struct Drawing {
+  std::vector<Loop> loops;
+  FillRule fill_rule = FillRule::EvenOdd;
+  std::vector<Shape> regions;
+  std::vector<std::string> warnings;
+};
+
+/// The per-format readers. `name` is the file name used in messages; `text` the file's bytes.
+Drawing readJson(std::string_view text, const std::string& name);
+Drawing readPoly(std::string_view text, const std::string& name, const Tolerances& tol = {});
+Drawing readSvg(std::string_view text, const std::string& name, const Tolerances& tol = {});
+Drawing readDxf(std::string_view text, const std::string& name, const Tolerances& tol = {});
+
+/// Chains loose elements (any direction) into closed loops, joining end points closer than `gap`
+/// (absolute) and snapping them together exactly. Throws Error("NAME: open loop, …") when a chain does
+/// not close, naming the dangling end point; elements that branch (three ends at a point) are an error.
+std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const std::string& name);
+
+/// Everything a tool needs from an input file: read by extension (.json .poly .svg .dxf), zero-length
+/// elements dropped (warnings), loops validated, sorted into regions, each region validated and
+/// normalised. Throws Error on the first problem.
+struct Loaded {
+  std::vector<Shape> regions;
+  std::vector<std::string> warnings;
+};
+Loaded load(const std::string& path, const Tolerances& tol = {});
+
+/// Writes regions in the project's JSON format (README, "The JSON shape format").
+void writeJson(std::ostream& out, const std::vector<Shape>& regions);
+
+/// Whole file as bytes; throws Error("PATH: cannot open …").
+std::string readFile(const std::string& path);
+
+}  // namespace matmesh::io

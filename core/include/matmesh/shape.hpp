@@ -1,0 +1,57 @@
+// The shape model: loops of boundary elements, one outer loop and any number of holes (paper 3.2).
+//
+// Orientation is normalised on construction by `normalize` (outer counter-clockwise, holes clockwise,
+// so the material is always on the left when walking a loop); readers accept either orientation.
+#pragma once
+
+#include <matmesh/curves.hpp>
+
+#include <string>
+#include <vector>
+
+namespace matmesh {
+
+/// A closed chain of elements: each element's end point is the next one's start point.
+struct Loop {
+  std::vector<Element> elements;
+
+  double signedArea() const;  // > 0 counter-clockwise; exact for lines and arcs
+  Box boundingBox() const;
+  double perimeter() const;
+  Loop reversed() const;
+  /// Largest gap |end(i) - start(i+1)| around the loop (0 for an exactly closed loop).
+  double maxGap() const;
+  bool operator==(const Loop&) const = default;
+};
+
+/// One connected planar region: an outer loop and the holes inside it.
+struct Shape {
+  Loop outer;
+  std::vector<Loop> holes;
+
+  double area() const;  // outer area minus hole areas
+  Box boundingBox() const;
+  double perimeter() const;
+  /// Point-in-shape (inside the outer loop, outside every hole); points on the boundary count as inside.
+  bool contains(Vec2 p) const;
+  bool operator==(const Shape&) const = default;
+};
+
+/// Outer loop counter-clockwise, holes clockwise.
+Shape normalize(Shape s);
+
+/// Winding number of a closed loop about a point p not on it (exact for lines and arcs, curves are
+/// sampled at 64 points per knot span).
+int windingNumber(const Loop& loop, Vec2 p);
+
+/// How nested loops of a drawing are sorted into regions and holes.
+enum class FillRule { EvenOdd, NonZero };
+
+/// Builds regions from unordered closed loops (SVG paths, DXF entities, Triangle's segments). EvenOdd:
+/// a loop at even nesting depth is an outer loop, at odd depth a hole of its innermost enclosing outer
+/// loop. NonZero: loops keep their drawn orientation, and a loop bounds filled material where the
+/// winding number changes between 0 and nonzero across it. Regions come out in a stable order (by
+/// their outer loop's bounding box: left to right, then bottom to top). Loops must not cross (validate first).
+std::vector<Shape> assembleRegions(std::vector<Loop> loops, FillRule rule = FillRule::EvenOdd);
+
+}  // namespace matmesh

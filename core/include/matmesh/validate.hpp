@@ -1,0 +1,51 @@
+// Validation of shapes before the MAT: a shape that passes never makes a later stage fail.
+#pragma once
+
+#include <matmesh/shape.hpp>
+
+#include <string>
+#include <vector>
+
+namespace matmesh {
+
+/// Tolerances relative to the bounding-box diagonal of the input (DESIGN.md).
+struct Tolerances {
+  double gap = 1e-6;       // largest gap closed when chaining elements into loops
+  double zero = 1e-9;      // elements shorter than this are dropped with a warning
+  double curve = 1e-4;     // curve approximation (approximate.hpp)
+};
+
+/// Where in a shape a problem is: loop -1 is "the shape", 0 the outer loop, k > 0 hole k (1-based in
+/// words: "hole 1" is holes[0]). In `validateLoops` results, loop k is "loop k+1" of the list.
+struct Issue {
+  enum class Severity { Warning, Error };
+  Severity severity = Severity::Error;
+  int loop = -1;
+  int element = -1;
+  std::string what;
+  int other_loop = -1;     // second party of a crossing, when there is one
+  int other_element = -1;
+  bool loose = false;      // true: from validateLoops, loops named "loop k"
+  std::string where() const;       // e.g. "outer loop, element 3" or "hole 2, element 1"
+  std::string message() const;     // "what, where"
+};
+
+/// Checks a shape: finite coordinates, coordinates representable at the tolerances (not too large, not
+/// too tiny), closed loops, no zero-length elements, no self-intersecting loop, no loops crossing or
+/// touching each other, every hole inside the outer loop and outside the other holes, nonzero area.
+/// Zero-length elements below `tol.zero` are reported as warnings (the shape is usable after
+/// `dropZeroLength`). Runs in O(n log n) for n elements via a sweep over element boxes.
+std::vector<Issue> validate(const Shape& shape, const Tolerances& tol = {});
+
+/// The loop-level checks of `validate` on loose loops (before they are sorted into regions): finite,
+/// closed, no zero-length elements, no self-intersection, no two loops crossing or touching. `diagonal`
+/// is the absolute length the relative tolerances scale (the whole drawing's bounding-box diagonal).
+/// Issue::loop indexes `loops`.
+std::vector<Issue> validateLoops(const std::vector<Loop>& loops, double diagonal, const Tolerances& tol = {});
+
+/// Removes elements shorter than tol.zero·diagonal, reconnecting their neighbours; returns the warnings.
+std::vector<Issue> dropZeroLength(Shape& shape, const Tolerances& tol = {});
+
+bool hasErrors(const std::vector<Issue>& issues);
+
+}  // namespace matmesh

@@ -1,0 +1,7 @@
+// PLACEHOLDER: being written (issue 2).
+#include <matmesh/io.hpp>
+namespace matmesh::io {
+Drawing readDxf(std::string_view, const std::string& name, const Tolerances&) {
+  throw Error(name + ": the dxf reader is not built yet");
+}
+}  // namespace matmesh::io

@@ -1,0 +1,175 @@
+// Loops and shapes (shape.hpp): area, bounds, orientation, point containment, and sorting loose loops
+// into regions with holes.
+#include <matmesh/shape.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+namespace matmesh {
+namespace {
+
+// Angle subtended at p by the element, signed (counter-clockwise positive).
+double subtendedAngle(const Element& e, Vec2 p) {
+  auto chord = [p](Vec2 a, Vec2 b) {
+    const Vec2 u = a - p, v = b - p;
+    return std::atan2(cross(u, v), dot(u, v));
+  };
+  if (const auto* a = std::get_if<Arc>(&e)) {
+    // The arc and its reversed chord bound a circular segment; p inside it adds a full turn.
+    double angle = chord(a->start, a->end);
+    if (distance(p, a->center) < a->radius) {
+      const Vec2 mid = a->at(0.5);
+      const bool same_side = a->isFullCircle() || orient(a->start, a->end, p) == orient(a->start, a->end, mid);
+      if (same_side) angle += a->ccw ? 2 * kPi : -2 * kPi;
+    }
+    return angle;
+  }
+  if (const auto* c = std::get_if<Nurbs>(&e)) {
+    double angle = 0;
+    const auto br = c->spanBreaks();
+    Vec2 prev = c->at(c->t0());
+    for (size_t s = 0; s + 1 < br.size(); ++s)
+      for (int k = 1; k <= 64; ++k) {
+        const Vec2 q = c->at(br[s] + (br[s + 1] - br[s]) * k / 64.0);
+        angle += chord(prev, q);
+        prev = q;
+      }
+    return angle;
+  }
+  const auto& l = std::get<Line>(e);
+  return chord(l.a, l.b);
+}
+
+}  // namespace
+
+double Loop::signedArea() const {
+  double a = 0;
+  for (const auto& e : elements) a += areaContribution(e);
+  return a;
+}
+
+Box Loop::boundingBox() const {
+  Box b;
+  for (const auto& e : elements) b.add(matmesh::boundingBox(e));
+  return b;
+}
+
+double Loop::perimeter() const {
+  double p = 0;
+  for (const auto& e : elements) p += length(e);
+  return p;
+}
+
+Loop Loop::reversed() const {
+  Loop r;
+  r.elements.reserve(elements.size());
+  for (auto it = elements.rbegin(); it != elements.rend(); ++it) r.elements.push_back(matmesh::reversed(*it));
+  return r;
+}
+
+double Loop::maxGap() const {
+  double g = 0;
+  for (size_t i = 0; i < elements.size(); ++i)
+    g = std::max(g, distance(endPoint(elements[i]), startPoint(elements[(i + 1) % elements.size()])));
+  return g;
+}
+
+double Shape::area() const {
+  double a = std::abs(outer.signedArea());
+  for (const auto& h : holes) a -= std::abs(h.signedArea());
+  return a;
+}
+
+Box Shape::boundingBox() const { return outer.boundingBox(); }
+
+double Shape::perimeter() const {
+  double p = outer.perimeter();
+  for (const auto& h : holes) p += h.perimeter();
+  return p;
+}
+
+int windingNumber(const Loop& loop, Vec2 p) {
+  double total = 0;
+  for (const auto& e : loop.elements) total += subtendedAngle(e, p);
+  return static_cast<int>(std::lround(total / (2 * kPi)));
+}
+
+bool Shape::contains(Vec2 p) const {
+  const double eps = 1e-12 * std::max(1.0, boundingBox().diagonal());
+  auto onBoundary = [&](const Loop& l) {
+    return std::any_of(l.elements.begin(), l.elements.end(), [&](const Element& e) { return distanceTo(e, p) <= eps; });
+  };
+  if (!boundingBox().overlaps(Box{p, p}, eps)) return false;
+  if (onBoundary(outer)) return true;
+  if (windingNumber(outer, p) == 0) return false;
+  for (const auto& h : holes) {
+    if (onBoundary(h)) return true;
+    if (h.boundingBox().overlaps(Box{p, p}) && windingNumber(h, p) != 0) return false;
+  }
+  return true;
+}
+
+Shape normalize(Shape s) {
+  if (s.outer.signedArea() < 0) s.outer = s.outer.reversed();
+  for (auto& h : s.holes)
+    if (h.signedArea() > 0) h = h.reversed();
+  return s;
+}
+
+std::vector<Shape> assembleRegions(std::vector<Loop> loops, FillRule rule) {
+  const size_t n = loops.size();
+  std::vector<double> area(n);
+  std::vector<Box> box(n);
+  for (size_t i = 0; i < n; ++i) area[i] = loops[i].signedArea(), box[i] = loops[i].boundingBox();
+
+  // containers[i]: loops that enclose loop i, found with a box prefilter and one winding test each
+  // (the loops do not cross, so any point of loop i decides).
+  std::vector<std::vector<size_t>> containers(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 probe = startPoint(loops[i].elements.front());
+    for (size_t j = 0; j < n; ++j) {
+      if (j == i || std::abs(area[j]) <= std::abs(area[i])) continue;
+      const Box& bj = box[j];
+      if (bj.min.x > box[i].min.x || bj.min.y > box[i].min.y || bj.max.x < box[i].max.x || bj.max.y < box[i].max.y)
+        continue;
+      if (windingNumber(loops[j], probe) != 0) containers[i].push_back(j);
+    }
+  }
+  // Role of each loop: +1 outer boundary of material, -1 hole boundary, 0 not a boundary.
+  std::vector<int> role(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (rule == FillRule::EvenOdd) {
+      role[i] = containers[i].size() % 2 == 0 ? 1 : -1;
+    } else {
+      int outside = 0;
+      for (size_t j : containers[i]) outside += area[j] > 0 ? 1 : -1;
+      const int inside = outside + (area[i] > 0 ? 1 : -1);
+      role[i] = (outside == 0 && inside != 0) ? 1 : (outside != 0 && inside == 0) ? -1 : 0;
+    }
+  }
+  // Each hole belongs to its innermost enclosing outer loop.
+  std::vector<Shape> regions;
+  std::vector<long> region_of(n, -1);
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    if (box[a].min.x != box[b].min.x) return box[a].min.x < box[b].min.x;
+    return box[a].min.y < box[b].min.y;
+  });
+  for (size_t i : order)
+    if (role[i] == 1) {
+      region_of[i] = static_cast<long>(regions.size());
+      regions.push_back(Shape{loops[i], {}});
+    }
+  for (size_t i : order) {
+    if (role[i] != -1) continue;
+    long best = -1;
+    for (size_t j : containers[i])
+      if (role[j] == 1 && (best < 0 || std::abs(area[j]) < std::abs(area[best]))) best = static_cast<long>(j);
+    if (best >= 0) regions[region_of[best]].holes.push_back(loops[i]);
+  }
+  for (auto& r : regions) r = normalize(std::move(r));
+  return regions;
+}
+
+}  // namespace matmesh
