@@ -14,6 +14,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wmaybe-uninitialized falsely when std::variant<…, with-vector…> is moved at -O2
+# (GCC bug 105562 and relatives); the warning is noise for the Element variant.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)

@@ -3,6 +3,7 @@
 # Idempotent: when every package is present it returns in well under a second.
 #   scripts/install-deps.sh            core + viewer + tests
 #   scripts/install-deps.sh --bench    also the GPL peers used only in bench/ (CGAL, Gmsh)
+#   scripts/install-deps.sh --fuzz     also clang and its sanitizer runtime for the libFuzzer targets
 set -euo pipefail
 
 packages=(
@@ -12,11 +13,15 @@ packages=(
   # viewer
   libglfw3-dev libimgui-dev libstb-dev libosmesa6-dev libgl-dev libegl-dev xvfb xauth
   # tests
-  doctest-dev python3 python3-meshio python3-gmsh clang libclang-rt-14-dev
+  doctest-dev python3
 )
-if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(libbenchmark-dev libcgal-dev libgmp-dev libmpfr-dev libgmsh-dev)
-fi
+for option in "$@"; do
+  case "$option" in
+    --bench) packages+=(libbenchmark-dev libcgal-dev libgmp-dev libmpfr-dev libgmsh-dev) ;;
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "usage: $0 [--bench] [--fuzz]" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

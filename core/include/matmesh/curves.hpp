@@ -87,9 +87,10 @@ Element reversed(const Element& e);
 Box boundingBox(const Element& e);
 /// Arc length (numerical for curves, relative error below 1e-12 for smooth curves).
 double length(const Element& e);
-/// ∮ (x dy - y dx) / 2 along the element: summed over a closed loop this is its signed area. Exact for
+/// ∮ ((x-o) dy - (y-o) dx) / 2 along the element about the origin o: summed over a closed loop this is
+/// its signed area, for any o; an o near the loop keeps precision for shapes far from (0, 0). Exact for
 /// lines and arcs, Gauss-Legendre per knot span for curves (exact for polynomial curves of degree <= 15).
-double areaContribution(const Element& e);
+double areaContribution(const Element& e, Vec2 origin = {0.0, 0.0});
 /// Unsigned distance from p to the element (curves: sampling and Newton refinement).
 double distanceTo(const Element& e, Vec2 p);
 /// Applies an affine map x -> M x + t with M = [[m00, m01], [m10, m11]]. Arcs stay arcs under

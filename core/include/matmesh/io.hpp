@@ -25,6 +25,8 @@ struct Drawing {
   FillRule fill_rule = FillRule::EvenOdd;
   std::vector<Shape> regions;
   std::vector<std::string> warnings;
+  /// Optional, one per loop: where the loop is in the file ("path at line 12"); errors then name it.
+  std::vector<std::string> loop_origins;
 };
 
 /// The per-format readers. `name` is the file name used in messages; `text` the file's bytes.
@@ -36,10 +38,13 @@ Drawing readDxf(std::string_view text, const std::string& name, const Tolerances
 /// Chains loose elements (any direction) into closed loops, joining end points closer than `gap`
 /// (absolute) and snapping them together exactly. Throws Error("NAME: open loop, …") when a chain does
 /// not close, naming the dangling end point; elements that branch (three ends at a point) are an error.
-std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const std::string& name);
+/// `origins`, when given, has one entry per element saying where it came from in the file (e.g.
+/// "LINE at line 120"); errors then name it.
+std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const std::string& name,
+                             const std::vector<std::string>* origins = nullptr);
 
-/// Everything a tool needs from an input file: read by extension (.json .poly .svg .dxf), zero-length
-/// elements dropped (warnings), loops validated, sorted into regions, each region validated and
+/// Everything a tool needs from an input file: read by extension (.json .poly .svg .dxf), tidied
+/// (zero-length elements dropped with a warning, tiny gaps closed), loops validated, sorted into regions, each region validated and
 /// normalised. Throws Error on the first problem.
 struct Loaded {
   std::vector<Shape> regions;

@@ -33,8 +33,7 @@ struct Issue {
 /// Checks a shape: finite coordinates, coordinates representable at the tolerances (not too large, not
 /// too tiny), closed loops, no zero-length elements, no self-intersecting loop, no loops crossing or
 /// touching each other, every hole inside the outer loop and outside the other holes, nonzero area.
-/// Zero-length elements below `tol.zero` are reported as warnings (the shape is usable after
-/// `dropZeroLength`). Runs in O(n log n) for n elements via a sweep over element boxes.
+/// Zero-length elements and small gaps are errors here: run `tidy` first. Runs in O(n log n) for n elements via a sweep over element boxes.
 std::vector<Issue> validate(const Shape& shape, const Tolerances& tol = {});
 
 /// The loop-level checks of `validate` on loose loops (before they are sorted into regions): finite,
@@ -43,8 +42,13 @@ std::vector<Issue> validate(const Shape& shape, const Tolerances& tol = {});
 /// Issue::loop indexes `loops`.
 std::vector<Issue> validateLoops(const std::vector<Loop>& loops, double diagonal, const Tolerances& tol = {});
 
-/// Removes elements shorter than tol.zero·diagonal, reconnecting their neighbours; returns the warnings.
-std::vector<Issue> dropZeroLength(Shape& shape, const Tolerances& tol = {});
+/// Tidies a shape before validation: drops elements shorter than tol.zero·diagonal and closes joints
+/// whose gap is below tol.gap·diagonal exactly (the next element starts where the previous ends).
+/// Returns a warning per dropped element.
+std::vector<Issue> tidy(Shape& shape, const Tolerances& tol = {});
+
+/// The same for loose loops (Issue::loose set); loops that lose every element are left empty.
+std::vector<Issue> tidy(std::vector<Loop>& loops, double diagonal, const Tolerances& tol = {});
 
 bool hasErrors(const std::vector<Issue>& issues);
 

@@ -153,16 +153,15 @@ double length(const Element& e) {
                     e);
 }
 
-double areaContribution(const Element& e) {
-  return std::visit(Overloaded{[](const Line& l) { return 0.5 * cross(l.a, l.b); },
-                               [](const Arc& a) {
+double areaContribution(const Element& e, Vec2 origin) {
+  return std::visit(Overloaded{[&](const Line& l) { return 0.5 * cross(l.a - origin, l.b - origin); },
+                               [&](const Arc& a) {
                                  // Chord triangle from the origin plus the circular segment's signed area.
                                  const double s = a.sweep();
                                  const double segment = 0.5 * a.radius * a.radius * (s - std::sin(s));
-                                 return 0.5 * cross(a.start, a.end) + segment;
+                                 return 0.5 * cross(a.start - origin, a.end - origin) + segment;
                                },
-                               [](const Nurbs& c) {
-                                 // Relative to the start point, so large offsets cost no precision.
+                               [&](const Nurbs& c) {
                                  // Polynomial spans are integrated exactly; rational ones need more nodes.
                                  const bool rational = std::any_of(c.weights.begin(), c.weights.end(),
                                                                    [&](double w) { return w != c.weights[0]; });
@@ -170,7 +169,7 @@ double areaContribution(const Element& e) {
                                  const double inner = integrateCurve(c, rational ? 8 : 1, [&](double t) {
                                    return 0.5 * cross(c.at(t) - o, c.derivative(t));
                                  });
-                                 return inner + 0.5 * cross(o, c.at(c.t1()) - o);
+                                 return inner + 0.5 * cross(o - origin, c.at(c.t1()) - o);
                                }},
                     e);
 }

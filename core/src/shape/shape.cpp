@@ -43,8 +43,10 @@ double subtendedAngle(const Element& e, Vec2 p) {
 }  // namespace
 
 double Loop::signedArea() const {
+  if (elements.empty()) return 0;
+  const Vec2 o = startPoint(elements.front());
   double a = 0;
-  for (const auto& e : elements) a += areaContribution(e);
+  for (const auto& e : elements) a += areaContribution(e, o);
   return a;
 }
 

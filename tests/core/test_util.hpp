@@ -1,0 +1,42 @@
+// Small builders shared by the core tests.
+#pragma once
+
+#include <matmesh/shape.hpp>
+
+#include <random>
+#include <vector>
+
+namespace matmesh::test {
+
+inline Loop polygon(const std::vector<Vec2>& p) {
+  Loop l;
+  for (size_t i = 0; i < p.size(); ++i) l.elements.push_back(Line{p[i], p[(i + 1) % p.size()]});
+  return l;
+}
+
+inline Loop rectangle(Vec2 lo, Vec2 hi) { return polygon({lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}); }
+
+inline Loop circle(Vec2 c, double r, bool ccw = true) { return Loop{{Arc::circle(c, r, ccw)}}; }
+
+inline Loop regularPolygon(Vec2 c, double r, int n, double phase = 0) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < n; ++i) p.push_back(c + r * Vec2{std::cos(phase + 2 * kPi * i / n), std::sin(phase + 2 * kPi * i / n)});
+  return polygon(p);
+}
+
+/// A random star-shaped (hence simple) polygon around c with radii in [r0, r1].
+inline std::vector<Vec2> randomStar(std::mt19937& rng, int n, Vec2 c, double r0, double r1) {
+  std::uniform_real_distribution<double> ur(r0, r1), ua(0, 2 * kPi);
+  std::vector<double> a(n);
+  for (auto& x : a) x = ua(rng);
+  std::sort(a.begin(), a.end());
+  std::vector<Vec2> p;
+  for (int i = 0; i < n; ++i) {
+    if (i > 0 && a[i] - a[i - 1] < 1e-6) continue;
+    const double r = ur(rng);
+    p.push_back(c + r * Vec2{std::cos(a[i]), std::sin(a[i])});
+  }
+  return p;
+}
+
+}  // namespace matmesh::test
