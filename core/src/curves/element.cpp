@@ -185,23 +185,29 @@ double distanceTo(const Element& e, Vec2 p) {
                                  return std::min(distance(p, a.start), distance(p, a.end));
                                },
                                [p](const Nurbs& c) {
-                                 // Dense samples, then golden-section refinement around the best one.
+                                 // Dense samples, then golden-section refinement around every local
+                                 // minimum: near a self-crossing or a tight bend the nearest sample can
+                                 // lie on another branch than the nearest point.
                                  const auto br = c.spanBreaks();
                                  const int per = 64;
-                                 double best = std::numeric_limits<double>::infinity(), bt = c.t0(), step = 0;
+                                 std::vector<double> ts, ds;
                                  for (size_t s = 0; s + 1 < br.size(); ++s)
                                    for (int k = 0; k <= per; ++k) {
-                                     const double t = br[s] + (br[s + 1] - br[s]) * k / per;
-                                     const double d = distance(p, c.at(t));
-                                     if (d < best) best = d, bt = t, step = (br[s + 1] - br[s]) / per;
+                                     ts.push_back(br[s] + (br[s + 1] - br[s]) * k / per);
+                                     ds.push_back(distance(p, c.at(ts.back())));
                                    }
-                                 double lo = std::max(c.t0(), bt - step), hi = std::min(c.t1(), bt + step);
+                                 double best = *std::min_element(ds.begin(), ds.end());
                                  const double g = 0.6180339887498949;
-                                 for (int it = 0; it < 80; ++it) {
-                                   const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
-                                   if (distance(p, c.at(m1)) < distance(p, c.at(m2))) hi = m2; else lo = m1;
+                                 for (size_t i = 0; i < ds.size(); ++i) {
+                                   if ((i > 0 && ds[i - 1] < ds[i]) || (i + 1 < ds.size() && ds[i + 1] < ds[i])) continue;
+                                   double lo = ts[i > 0 ? i - 1 : i], hi = ts[i + 1 < ts.size() ? i + 1 : i];
+                                   for (int it = 0; it < 80 && hi > lo; ++it) {
+                                     const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+                                     if (distance(p, c.at(m1)) < distance(p, c.at(m2))) hi = m2; else lo = m1;
+                                   }
+                                   best = std::min(best, distance(p, c.at(0.5 * (lo + hi))));
                                  }
-                                 return std::min(best, distance(p, c.at(0.5 * (lo + hi))));
+                                 return best;
                                }},
                     e);
 }

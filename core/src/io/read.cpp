@@ -154,6 +154,7 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
 Loaded load(const std::string& path, const Tolerances& tol) {
   const std::string text = readFile(path);
   const std::string ext = lowerExtension(path);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path + ": the file is empty");
   Drawing d;
   if (ext == ".json") d = readJson(text, path);
   else if (ext == ".poly") d = readPoly(text, path, tol);

@@ -2,6 +2,8 @@
 // into regions with holes.
 #include <matmesh/shape.hpp>
 
+#include "../geometry/box_grid.hpp"
+
 #include <algorithm>
 #include <numeric>
 
@@ -127,15 +129,22 @@ std::vector<Shape> assembleRegions(std::vector<Loop> loops, FillRule rule) {
   // containers[i]: loops that enclose loop i, found with a box prefilter and one winding test each
   // (the loops do not cross, so any point of loop i decides).
   std::vector<std::vector<size_t>> containers(n);
+  Box all;
+  for (const Box& b : box) all.add(b);
+  BoxGrid grid(all, n);
+  for (size_t i = 0; i < n; ++i) grid.insert(static_cast<int>(i), box[i]);
+  grid.finish();
   for (size_t i = 0; i < n; ++i) {
     const Vec2 probe = startPoint(loops[i].elements.front());
-    for (size_t j = 0; j < n; ++j) {
-      if (j == i || std::abs(area[j]) <= std::abs(area[i])) continue;
+    grid.query(box[i], [&](int jj) {
+      const size_t j = static_cast<size_t>(jj);
       const Box& bj = box[j];
+      if (j == i || std::abs(area[j]) <= std::abs(area[i])) return true;
       if (bj.min.x > box[i].min.x || bj.min.y > box[i].min.y || bj.max.x < box[i].max.x || bj.max.y < box[i].max.y)
-        continue;
+        return true;
       if (windingNumber(loops[j], probe) != 0) containers[i].push_back(j);
-    }
+      return true;
+    });
   }
   // Role of each loop: +1 outer boundary of material, -1 hole boundary, 0 not a boundary.
   std::vector<int> role(n, 0);

@@ -4,10 +4,14 @@
 // flattened finely for this test only).
 #include <matmesh/validate.hpp>
 
+#include "../geometry/box_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 namespace matmesh {
 namespace {
@@ -30,8 +34,8 @@ std::string fmtNumber(double v) {
 struct Piece {
   int loop;
   int element;
-  int index;  // position in the loop's piece sequence
-  Element geom;
+  int index;            // position in the loop's piece sequence
+  const Element* geom;  // the loop's own line or arc, or a line of a flattened curve
   Box box;
 };
 
@@ -50,8 +54,9 @@ void flatten(const Nurbs& c, double ta, double tb, Vec2 pa, Vec2 pb, double tol,
   flatten(c, tm, tb, pm, pb, tol, depth + 1, out);
 }
 
-std::vector<Piece> piecesOf(const Loop& loop, int loop_index, double flat_tol) {
-  std::vector<Piece> pieces;
+// Appends the loop's pieces; lines of flattened curves are kept in `flat` (a deque: stable addresses).
+void piecesOf(const Loop& loop, int loop_index, double flat_tol, std::deque<Element>& flat, std::vector<Piece>& out) {
+  const size_t first = out.size();
   for (size_t i = 0; i < loop.elements.size(); ++i) {
     const Element& e = loop.elements[i];
     if (const auto* c = std::get_if<Nurbs>(&e)) {
@@ -61,15 +66,14 @@ std::vector<Piece> piecesOf(const Loop& loop, int loop_index, double flat_tol) {
       pts.back() = c->at(c->t1());
       for (size_t k = 0; k + 1 < pts.size(); ++k) {
         if (pts[k] == pts[k + 1]) continue;
-        const Line l{pts[k], pts[k + 1]};
-        pieces.push_back({loop_index, static_cast<int>(i), 0, l, boundingBox(l)});
+        flat.push_back(Line{pts[k], pts[k + 1]});
+        out.push_back({loop_index, static_cast<int>(i), 0, &flat.back(), boundingBox(flat.back())});
       }
     } else {
-      pieces.push_back({loop_index, static_cast<int>(i), 0, e, boundingBox(e)});
+      out.push_back({loop_index, static_cast<int>(i), 0, &e, boundingBox(e)});
     }
   }
-  for (size_t k = 0; k < pieces.size(); ++k) pieces[k].index = static_cast<int>(k);
-  return pieces;
+  for (size_t k = first; k < out.size(); ++k) out[k].index = static_cast<int>(k - first);
 }
 
 bool onArc(const Arc& a, Vec2 p) {
@@ -165,8 +169,15 @@ std::vector<Candidate> closestCandidates(const Element& a, const Element& b) {
 // piece (an overlap) count.
 std::optional<Candidate> contact(const Piece& p, const Piece& q, double eps, const std::vector<Vec2>& shared) {
   std::optional<Candidate> best;
+  // Most candidate pairs are two lines far apart: reject them cheaply first.
+  const auto* lp = std::get_if<Line>(p.geom);
+  const auto* lq = std::get_if<Line>(q.geom);
+  if (lp && lq && orient(lp->a, lp->b, lq->a) * orient(lp->a, lp->b, lq->b) > 0 &&
+      distanceToSegment(lq->a, lp->a, lp->b) > eps && distanceToSegment(lq->b, lp->a, lp->b) > eps &&
+      distanceToSegment(lp->a, lq->a, lq->b) > eps && distanceToSegment(lp->b, lq->a, lq->b) > eps)
+    return best;
   const double keep_away = 16 * eps;
-  for (const Candidate& c : closestCandidates(p.geom, q.geom)) {
+  for (const Candidate& c : closestCandidates(*p.geom, *q.geom)) {
     if (c.d > eps || (c.critical && !shared.empty())) continue;
     bool near_shared = false;
     for (Vec2 v : shared) near_shared = near_shared || distance(c.p, v) <= keep_away;
@@ -243,48 +254,56 @@ void checkElements(const Loop& loop, int li, bool loose, double diagonal, const 
   }
 }
 
-// Crossing and touching between any two pieces of any loops: a sweep along x over boxes grown by eps.
+// Crossing and touching between any two pieces of any loops; candidate pairs come from a grid of
+// piece boxes grown by eps.
 void checkContacts(const std::vector<const Loop*>& loops, bool loose, double diagonal, const Tolerances& tol,
                    std::vector<Issue>& out) {
   const double eps = tol.gap * diagonal;
   std::vector<Piece> pieces;
+  std::deque<Element> flat;
   std::vector<int> piece_count(loops.size());
+  size_t total = 0;
+  for (const Loop* l : loops) total += l->elements.size();
+  pieces.reserve(total);
   for (size_t l = 0; l < loops.size(); ++l) {
-    auto p = piecesOf(*loops[l], static_cast<int>(l), 0.1 * eps);
-    piece_count[l] = static_cast<int>(p.size());
-    for (auto& x : p) pieces.push_back(std::move(x));
+    const size_t before = pieces.size();
+    piecesOf(*loops[l], static_cast<int>(l), 0.1 * eps, flat, pieces);
+    piece_count[l] = static_cast<int>(pieces.size() - before);
   }
-  std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.box.min.x < b.box.min.x; });
-  std::vector<size_t> active;
+  Box all;
+  for (const Piece& p : pieces) all.add(p.box);
+  BoxGrid grid(all, pieces.size(), eps);
   for (size_t k = 0; k < pieces.size(); ++k) {
-    const Piece& p = pieces[k];
-    std::erase_if(active, [&](size_t j) { return pieces[j].box.max.x < p.box.min.x - eps; });
-    for (size_t j : active) {
-      const Piece& q = pieces[j];
-      if (!p.box.overlaps(q.box, eps)) continue;
-      std::vector<Vec2> shared;
-      if (p.loop == q.loop) {
-        const int m = piece_count[p.loop];
-        const int d = (p.index - q.index + m) % m;
-        if (d == 1 || m == 2) shared.push_back(startPoint(p.geom));  // q ends where p starts
-        if (d == m - 1 || m == 2) shared.push_back(endPoint(p.geom));
-      }
-      const auto hit = contact(p, q, eps, shared);
-      if (!hit) continue;
-      const bool crossing = hit->crossing;
-      Issue i = error(p.loop, p.element, loose, "");
-      i.other_loop = q.loop;
-      i.other_element = q.element;
-      if (p.loop == q.loop)
-        i.what = std::string("self-intersecting loop: it ") + (crossing ? "crosses itself" : "touches itself") +
-                 " at " + fmt(hit->p);
-      else
-        i.what = std::string("loops ") + (crossing ? "cross" : "touch") + " at " + fmt(hit->p);
-      out.push_back(std::move(i));
-      return;
-    }
-    active.push_back(k);
+    if (const auto* l = std::get_if<Line>(pieces[k].geom)) grid.insertSegment(static_cast<int>(k), l->a, l->b);
+    else grid.insert(static_cast<int>(k), pieces[k].box);
   }
+  grid.finish();
+  grid.forEachOverlappingPair([&](int a, int b) {
+    const Piece& p = pieces[a];
+    const Piece& q = pieces[b];
+    std::vector<Vec2> shared;
+    if (p.loop == q.loop) {
+      const int m = piece_count[p.loop];
+      const int d = (p.index - q.index + m) % m;
+      if (d == 1 || m == 2) shared.push_back(startPoint(*p.geom));  // q ends where p starts
+      if (d == m - 1 || m == 2) shared.push_back(endPoint(*p.geom));
+    }
+    const auto hit = contact(p, q, eps, shared);
+    if (!hit) return true;
+    // Name the pair in loop order.
+    const Piece& first = std::tie(p.loop, p.element) < std::tie(q.loop, q.element) ? p : q;
+    const Piece& second = &first == &p ? q : p;
+    Issue i = error(first.loop, first.element, loose, "");
+    i.other_loop = second.loop;
+    i.other_element = second.element;
+    if (p.loop == q.loop)
+      i.what = std::string("self-intersecting loop: it ") + (hit->crossing ? "crosses itself" : "touches itself") +
+               " at " + fmt(hit->p);
+    else
+      i.what = std::string("loops ") + (hit->crossing ? "cross" : "touch") + " at " + fmt(hit->p);
+    out.push_back(std::move(i));
+    return false;
+  });
 }
 
 void checkScale(const std::vector<const Loop*>& loops, double diagonal, std::vector<Issue>& out, bool loose) {
@@ -389,21 +408,24 @@ std::vector<Issue> validate(const Shape& shape, const Tolerances& tol) {
   std::vector<Issue> out = checkLoops(loops, false, box.diagonal(), tol);
   if (hasErrors(out)) return out;
   // Loops do not cross, so one point of a hole decides where the whole hole lies.
+  Box all;
   std::vector<Box> boxes;
-  for (const auto& h : shape.holes) boxes.push_back(h.boundingBox());
+  for (const auto& h : shape.holes) boxes.push_back(h.boundingBox()), all.add(boxes.back());
+  BoxGrid grid(all, boxes.size());
+  for (size_t k = 0; k < boxes.size(); ++k) grid.insert(static_cast<int>(k), boxes[k]);
+  grid.finish();
   for (size_t k = 0; k < shape.holes.size(); ++k) {
     const Vec2 probe = startPoint(shape.holes[k].elements.front());
     if (windingNumber(shape.outer, probe) == 0) {
       out.push_back(error(static_cast<int>(k + 1), -1, false, "hole lies outside the outer loop"));
       return out;
     }
-    for (size_t j = 0; j < shape.holes.size(); ++j) {
-      if (j == k || !boxes[j].overlaps(boxes[k])) continue;
-      if (windingNumber(shape.holes[j], probe) != 0) {
-        out.push_back(error(static_cast<int>(k + 1), -1, false, "hole lies inside hole " + std::to_string(j + 1)));
-        return out;
-      }
-    }
+    grid.query(Box{probe, probe}, [&](int j) {
+      if (static_cast<size_t>(j) == k || windingNumber(shape.holes[j], probe) == 0) return true;
+      out.push_back(error(static_cast<int>(k + 1), -1, false, "hole lies inside hole " + std::to_string(j + 1)));
+      return false;
+    });
+    if (hasErrors(out)) return out;
   }
   return out;
 }

@@ -1,0 +1,148 @@
+// A uniform grid of boxes and segments for finding nearby pairs and answering box queries in about
+// linear time on boundary-like inputs (many small elements, a few long ones). Private to the core.
+#pragma once
+
+#include <matmesh/geometry.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace matmesh {
+
+class BoxGrid {
+ public:
+  /// A grid over `bounds` sized for about `count` boxes (about one box per cell on even input). Boxes
+  /// are stored grown by `eps`, so "overlap" below means "within eps of each other".
+  BoxGrid(const Box& bounds, size_t count, double eps = 0.0) : bounds_(bounds), eps_(eps) {
+    bounds_.min -= Vec2{eps};
+    bounds_.max += Vec2{eps};
+    const Vec2 size = bounds_.size();
+    const double area = std::max(size.x * size.y, 1e-300);
+    double cell = std::sqrt(area / std::max<size_t>(count, 1));
+    cell = std::max({cell, size.x / 4096.0, size.y / 4096.0, 1e-300});
+    nx_ = std::clamp<long>(static_cast<long>(size.x / cell) + 1, 1, 4096);
+    ny_ = std::clamp<long>(static_cast<long>(size.y / cell) + 1, 1, 4096);
+    inv_x_ = size.x > 0 ? nx_ / size.x : 0;
+    inv_y_ = size.y > 0 ? ny_ / size.y : 0;
+  }
+
+  /// Adds box `b` under `id` (ids are small dense integers, 0..count-1).
+  void insert(int id, Box b) {
+    insertFiltered(id, b, [](const Box&) { return true; });
+  }
+
+  /// Adds the segment [a, b] under `id`, registered only in the cells it passes within eps of (a long
+  /// diagonal segment would otherwise fill every cell of its box).
+  void insertSegment(int id, Vec2 a, Vec2 b) {
+    Box box;
+    box.add(a), box.add(b);
+    insertFiltered(id, box, [&](const Box& cell) { return segmentHitsBox(a, b, cell); });
+  }
+
+  /// Ends insertion; the queries below need it. Lays the cells out contiguously (a counting sort).
+  void finish() {
+    offsets_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
+    for (const auto& [cell, id] : entries_) ++offsets_[cell + 1];
+    for (size_t c = 1; c < offsets_.size(); ++c) offsets_[c] += offsets_[c - 1];
+    ids_.resize(entries_.size());
+    std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (const auto& [cell, id] : entries_) ids_[fill[cell]++] = id;
+    entries_.clear();
+    entries_.shrink_to_fit();
+  }
+
+  /// Calls f(i, j) once for each pair of inserted items within eps of each other (boxes overlapping and
+  /// sharing a cell); stops early when f returns false.
+  template <class F> void forEachOverlappingPair(F&& f) const {
+    std::vector<uint64_t> pairs;
+    for (size_t c = 0; c + 1 < offsets_.size(); ++c)
+      for (uint32_t a = offsets_[c]; a < offsets_[c + 1]; ++a)
+        for (uint32_t b = a + 1; b < offsets_[c + 1]; ++b) {
+          if (!boxes_[ids_[a]].overlaps(boxes_[ids_[b]])) continue;
+          const uint32_t i = std::min(ids_[a], ids_[b]), j = std::max(ids_[a], ids_[b]);
+          pairs.push_back(uint64_t(i) << 32 | j);
+        }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    for (uint64_t p : pairs)
+      if (!f(static_cast<int>(p >> 32), static_cast<int>(p & 0xffffffffu))) return;
+  }
+
+  /// Calls f(id) once for each inserted box overlapping `b`; stops early when f returns false.
+  template <class F> void query(const Box& b, F&& f) const {
+    long x0, y0, x1, y1;
+    range(b, x0, y0, x1, y1);
+    ++stamp_;
+    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x)
+        for (uint32_t k = offsets_[y * nx_ + x]; k < offsets_[y * nx_ + x + 1]; ++k) {
+          const uint32_t id = ids_[k];
+          if (seen_[id] == stamp_) continue;
+          seen_[id] = stamp_;
+          if (boxes_[id].overlaps(b) && !f(id)) return;
+        }
+  }
+
+ private:
+  long cellX(double v) const {
+    return std::clamp<long>(static_cast<long>((v - bounds_.min.x) * inv_x_), 0, nx_ - 1);
+  }
+  long cellY(double v) const {
+    return std::clamp<long>(static_cast<long>((v - bounds_.min.y) * inv_y_), 0, ny_ - 1);
+  }
+  template <class Keep> void insertFiltered(int id, Box b, Keep keep) {
+    b.min -= Vec2{eps_ / 2};
+    b.max += Vec2{eps_ / 2};
+    if (static_cast<size_t>(id) >= boxes_.size()) boxes_.resize(id + 1);
+    boxes_[id] = b;
+    long x0, y0, x1, y1;
+    range(b, x0, y0, x1, y1);
+    const Vec2 size = bounds_.size();
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) {
+        Box cell{bounds_.min + Vec2{size.x * x / nx_, size.y * y / ny_},
+                 bounds_.min + Vec2{size.x * (x + 1) / nx_, size.y * (y + 1) / ny_}};
+        cell.min -= Vec2{eps_}, cell.max += Vec2{eps_};
+        if (x0 == x1 || y0 == y1 || keep(cell))
+          entries_.emplace_back(static_cast<uint32_t>(y * nx_ + x), static_cast<uint32_t>(id));
+      }
+  }
+
+  // Liang-Barsky: does the segment [a, b] meet the closed box?
+  static bool segmentHitsBox(Vec2 a, Vec2 b, const Box& box) {
+    double t0 = 0, t1 = 1;
+    const Vec2 d = b - a;
+    const double p[4] = {-d.x, d.x, -d.y, d.y};
+    const double q[4] = {a.x - box.min.x, box.max.x - a.x, a.y - box.min.y, box.max.y - a.y};
+    for (int i = 0; i < 4; ++i) {
+      if (p[i] == 0) {
+        if (q[i] < 0) return false;
+        continue;
+      }
+      const double t = q[i] / p[i];
+      if (p[i] < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
+
+  void range(const Box& b, long& x0, long& y0, long& x1, long& y1) const {
+    x0 = cellX(b.min.x), x1 = cellX(b.max.x), y0 = cellY(b.min.y), y1 = cellY(b.max.y);
+  }
+
+  Box bounds_;
+  double eps_;
+  long nx_ = 1, ny_ = 1;
+  double inv_x_ = 0, inv_y_ = 0;
+  std::vector<std::pair<uint32_t, uint32_t>> entries_;  // (cell, id) until finish()
+  std::vector<uint32_t> offsets_, ids_;                   // cell c holds ids_[offsets_[c] .. offsets_[c+1])
+  std::vector<Box> boxes_;
+  mutable std::vector<uint32_t> seen_;
+  mutable uint32_t stamp_ = 0;
+};
+
+}  // namespace matmesh

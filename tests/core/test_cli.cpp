@@ -1,0 +1,112 @@
+// The command-line contract (DESIGN.md): exit 0 on success, 1 on bad input with exactly one line
+// "error: FILE: …", 2 on bad usage. Every file in tests/data/bad must be refused, every file in
+// tests/data/good and assets/ accepted.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out;  // stdout and stderr together
+  std::string err;
+};
+
+Run run(const std::string& args) {
+  const std::string err_file = std::filesystem::temp_directory_path() / ("matmesh-cli-" + std::to_string(::getpid()) + ".err");
+  const std::string cmd = std::string(MATMESH_CLI) + " " + args + " 2>" + err_file;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  std::ifstream e(err_file);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  std::filesystem::remove(err_file);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, ss.str()};
+}
+
+int countLines(const std::string& s, const std::string& prefix) {
+  int c = 0;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);) c += line.rfind(prefix, 0) == 0;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("cli: every bad input gives exit code 1 and one error line naming the file") {
+  int files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/bad")) {
+    const std::string path = f.path().string();
+    CAPTURE(path);
+    const Run r = run("info '" + path + "'");
+    CHECK(r.code == 1);
+    CHECK(r.out.empty());
+    CHECK(countLines(r.err, "error: ") == 1);
+    CHECK(r.err.find("error: " + path + ": ") == 0);
+    ++files;
+  }
+  CHECK(files >= 15);
+}
+
+TEST_CASE("cli: good inputs and the shipped samples are valid; --json prints one object") {
+  std::vector<std::string> paths;
+  for (const char* dir : {MATMESH_ASSETS, MATMESH_TEST_DATA "/good"})
+    for (const auto& f : std::filesystem::directory_iterator(dir))
+      if (f.path().extension() != ".md") paths.push_back(f.path().string());
+  CHECK(paths.size() >= 3);
+  for (const auto& path : paths) {
+    CAPTURE(path);
+    const Run r = run("info --json '" + path + "'");
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["regions"].size() >= 1);
+    CHECK(j["area"].get<double>() > 0);
+    for (const auto& reg : j["regions"]) {
+      CHECK(reg.contains("holes"));
+      CHECK(reg["bbox"].size() == 4);
+      CHECK(reg["elements"].contains("line"));
+    }
+  }
+}
+
+TEST_CASE("cli: the plate sample reports its exact area") {
+  const Run r = run(std::string("info --json ") + MATMESH_ASSETS + "/plate.json");
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  // 10 x 6 with corner fillets r = 1, a disc r = 1.2, a slot 2.5 long and 1.2 wide with round ends.
+  const double pi = 3.14159265358979323846;
+  const double exact = 60 - (4 - pi) - pi * 1.44 - (2.5 * 1.2 + pi * 0.36);
+  CHECK(j["area"].get<double>() == doctest::Approx(exact).epsilon(1e-12));
+  CHECK(j["regions"][0]["holes"] == 2);
+}
+
+TEST_CASE("cli: bad usage gives exit code 2, --help exit code 0") {
+  CHECK(run("").code == 2);
+  CHECK(run("frobnicate x").code == 2);
+  CHECK(run("info").code == 2);
+  CHECK(run("info --curve-tolerance -1 x.json").code == 2);
+  const Run h = run("--help");
+  CHECK(h.code == 0);
+  CHECK(h.out.find("info") != std::string::npos);
+  CHECK(run("info --help").code == 0);
+}
+
+TEST_CASE("cli: a missing file is an input error") {
+  const Run r = run("info /nonexistent/shape.json");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("error: /nonexistent/shape.json: cannot open") == 0);
+}
