@@ -1,0 +1,242 @@
+// From the traced diagram to the MedialAxis (Gursoy & Patrikalakis 3.2-3.4): branch points classified by
+// the radius function (initial: local minimum of r, where two nonadjacent offset elements first touch;
+// final: local maximum, where a contour vanishes; intermediate: fronts merging), the effective offset
+// distances H (eq. 8), the threshold angle TA (3.2) deciding which convex-vertex bisectors are MA
+// branches, and the Voronoi regions as faces of a half-edge structure (3.4).
+#include "diagram.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace matmesh::mat {
+namespace {
+
+Vec2 unitTangent(const MatElement& e, bool at_end) {
+  if (e.kind == MatElement::Kind::Line) return (e.end - e.start) / distance(e.start, e.end);
+  const Vec2 r = (at_end ? e.end : e.start) - e.center;
+  const Vec2 t = e.ccw ? perpLeft(r) : -perpLeft(r);
+  return t / norm(t);
+}
+
+// Material angle at the joint where element p ends and q starts (π: flat; below π: convex).
+double materialAngle(const MatElement& p, const MatElement& q) {
+  const Vec2 a = unitTangent(p, true), b = unitTangent(q, false);
+  return kPi - std::atan2(cross(a, b), dot(a, b));
+}
+
+bool adjacent(const std::vector<MatElement>& el, int a, int b) { return el[a].next == b || el[b].next == a; }
+
+// The parameter of an interior local minimum of r on (t0, t1), if the branch has one.
+bool interiorMinimum(const Bisector& b, double t0, double t1, double tol, double& tmin) {
+  const double lo = std::min(t0, t1), hi = std::max(t0, t1);
+  std::vector<double> cand;
+  if (b.r.of == RadiusFunction::Of::Hypot) cand.push_back(0.0);
+  if (b.r.of == RadiusFunction::Of::Rho && b.curve.den1 != 0) {
+    const double k0 = std::ceil((lo - b.curve.axis) / kPi), k1 = std::floor((hi - b.curve.axis) / kPi);
+    for (double k = k0; k <= k1; ++k) cand.push_back(b.curve.axis + k * kPi);
+  }
+  for (double t : cand) {
+    if (!(t > lo && t < hi)) continue;
+    const double r = b.r(b.curve, t);
+    const double d = std::max((hi - lo) * 1e-4, 1e-9);
+    if (r < b.r(b.curve, t0) - tol && r < b.r(b.curve, t1) - tol && b.r(b.curve, t - d) >= r &&
+        b.r(b.curve, t + d) >= r) {
+      tmin = t;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double tol, const MatParams& params) {
+  MedialAxis m;
+  m.elements = std::move(elements);
+  m.tolerance = tol;
+  const auto& el = m.elements;
+  const double ta = params.threshold_angle_deg * kPi / 180.0;
+  auto fail = [&](const std::string& what) {
+    MedialAxis bad;
+    bad.error = what;
+    return bad;
+  };
+
+  // Branch points: one per node; initial ones are added where branches are split.
+  std::vector<int> convex_ok(d.nodes.size(), 0);
+  for (size_t i = 0; i < d.nodes.size(); ++i) {
+    const auto& n = d.nodes[i];
+    BranchPoint p;
+    p.position = n.x;
+    p.h = n.r;
+    p.elements = n.elements;
+    std::sort(p.elements.begin(), p.elements.end());
+    if (n.boundary) {
+      const int q = n.elements.front(), e = n.elements.back();
+      const bool convex = n.elements.size() == 2 && materialAngle(el[e], el[q]) < kPi - 1e-12;
+      convex_ok[i] = convex && materialAngle(el[e], el[q]) <= ta + 1e-12;
+      p.kind = convex_ok[i] ? BranchPoint::Kind::ConvexVertex : BranchPoint::Kind::BoundaryVertex;
+    }
+    m.branch_points.push_back(p);
+  }
+
+  struct Piece {
+    int left, right;
+  };
+  std::vector<Piece> sides;
+  auto addBranch = [&](const DiagramEdge& e, int from, int to, double t0, double t1) {
+    MaBranch b;
+    b.element_a = std::min(e.left, e.right);
+    b.element_b = std::max(e.left, e.right);
+    b.start = from;
+    b.end = to;
+    b.curve = e.bis.curve;
+    b.t0 = t0;
+    b.t1 = t1;
+    b.r = e.bis.r;
+    if (adjacent(el, e.left, e.right)) {
+      // Two neighbours on the loop: an MA branch only from a convex vertex within the threshold angle.
+      const int node = d.nodes[from].boundary ? from : to;
+      b.voronoi_edge = !(d.nodes[node].boundary && convex_ok[node]);
+    }
+    m.branches.push_back(b);
+    sides.push_back({e.left, e.right});
+  };
+  for (const auto& e : d.edges) {
+    double tm = 0;
+    if (interiorMinimum(e.bis, e.t_from, e.t_to, tol, tm)) {
+      BranchPoint p;
+      p.kind = BranchPoint::Kind::Initial;
+      p.position = e.bis.curve.at(tm);
+      p.h = e.bis.r(e.bis.curve, tm);
+      p.elements = {std::min(e.left, e.right), std::max(e.left, e.right)};
+      const int id = static_cast<int>(m.branch_points.size());
+      m.branch_points.push_back(p);
+      addBranch(e, e.from, id, e.t_from, tm);
+      addBranch(e, id, e.to, tm, e.t_to);
+    } else {
+      addBranch(e, e.from, e.to, e.t_from, e.t_to);
+    }
+  }
+  for (int b = 0; b < static_cast<int>(m.branches.size()); ++b) {
+    m.branch_points[m.branches[b].start].branches.push_back(b);
+    m.branch_points[m.branches[b].end].branches.push_back(b);
+  }
+
+  // Kinds of the interior nodes from the radius function on their branches: all going down from the
+  // point is a local maximum (final), all going up a local minimum (initial), else intermediate.
+  for (size_t i = 0; i < d.nodes.size(); ++i) {
+    if (d.nodes[i].boundary) continue;
+    auto& p = m.branch_points[i];
+    int up = 0, down = 0;
+    for (int bi : p.branches) {
+      const MaBranch& b = m.branches[bi];
+      const double s = b.start == static_cast<int>(i) ? 1e-6 : 1 - 1e-6;
+      const double dr = b.radiusAt(s) - p.h;
+      const double eps = 1e-9 * std::max(p.h, tol);
+      up += dr > eps;
+      down += dr < -eps;
+    }
+    p.kind = down == 0 && up > 0 ? BranchPoint::Kind::Initial
+             : up == 0           ? BranchPoint::Kind::Final
+                                 : BranchPoint::Kind::Intermediate;
+  }
+
+  // Offset stages: the distinct h of initial, intermediate and final branch points.
+  std::vector<std::pair<double, int>> events;
+  for (int i = 0; i < static_cast<int>(m.branch_points.size()); ++i) {
+    const auto k = m.branch_points[i].kind;
+    if (k == BranchPoint::Kind::Initial || k == BranchPoint::Kind::Intermediate || k == BranchPoint::Kind::Final) {
+      events.push_back({m.branch_points[i].h, i});
+    }
+  }
+  std::sort(events.begin(), events.end());
+  for (const auto& [h, i] : events) {
+    if (m.stages.empty() || h - m.stages.back().h > 64 * tol) m.stages.push_back({h, {}});
+    m.stages.back().branch_points.push_back(i);
+  }
+
+  // Half-edges: every region's own element, then both sides of every branch, linked at the points.
+  const int ne = static_cast<int>(el.size());
+  std::vector<int> start_node(ne, -1), end_node(ne, -1);
+  for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
+    const auto& n = d.nodes[i];
+    if (!n.boundary) continue;
+    start_node[n.elements.front()] = i;
+    end_node[n.elements.back()] = i;
+    if (n.elements.size() == 3) start_node[n.elements[1]] = end_node[n.elements[1]] = i;
+  }
+  m.regions.resize(ne);
+  for (int e = 0; e < ne; ++e) {
+    if (start_node[e] < 0 || end_node[e] < 0) return fail("element " + std::to_string(e) + " has no end vertex");
+    HalfEdge h;
+    h.kind = HalfEdge::Kind::Element;
+    h.index = e;
+    h.origin = start_node[e];
+    h.target = end_node[e];
+    h.region = e;
+    m.regions[e] = {e, static_cast<int>(m.half_edges.size())};
+    m.half_edges.push_back(h);
+  }
+  for (int b = 0; b < static_cast<int>(m.branches.size()); ++b) {
+    const int id = static_cast<int>(m.half_edges.size());
+    HalfEdge h;
+    h.kind = HalfEdge::Kind::Branch;
+    h.index = b;
+    h.origin = m.branches[b].start;
+    h.target = m.branches[b].end;
+    h.region = sides[b].left;
+    h.twin = id + 1;
+    m.half_edges.push_back(h);
+    h.reversed = true;
+    std::swap(h.origin, h.target);
+    h.region = sides[b].right;
+    h.twin = id;
+    m.half_edges.push_back(h);
+  }
+  // A reflex vertex's own half-edge has zero length: its region arrives at the vertex along one normal,
+  // runs along it, and leaves along the other; it is linked after the others.
+  auto zeroLength = [&](const HalfEdge& h) {
+    return h.kind == HalfEdge::Kind::Element && el[h.index].kind == MatElement::Kind::ReflexVertex;
+  };
+  std::map<std::pair<int, int>, int> leaving;  // (region, origin point) -> half-edge
+  for (int i = 0; i < static_cast<int>(m.half_edges.size()); ++i) {
+    const auto& h = m.half_edges[i];
+    if (zeroLength(h)) continue;
+    if (!leaving.emplace(std::make_pair(h.region, h.origin), i).second) {
+      std::ostringstream os;
+      const Vec2 x = m.branch_points[h.origin].position;
+      os << "region of element " << h.region << " leaves branch point (" << x.x << ", " << x.y << ") twice";
+      return fail(os.str());
+    }
+  }
+  for (int i = 0; i < static_cast<int>(m.half_edges.size()); ++i) {
+    auto& h = m.half_edges[i];
+    if (zeroLength(h)) continue;
+    if (h.kind == HalfEdge::Kind::Branch && el[h.region].kind == MatElement::Kind::ReflexVertex &&
+        h.target == start_node[h.region]) {
+      const int z = m.regions[h.region].half_edge;
+      h.next = z;
+      m.half_edges[z].prev = i;
+      const auto out = leaving.find({h.region, h.target});
+      if (out == leaving.end()) return fail("region of reflex vertex " + std::to_string(h.region) + " is open");
+      m.half_edges[z].next = out->second;
+      m.half_edges[out->second].prev = z;
+      continue;
+    }
+    const auto it = leaving.find({h.region, h.target});
+    if (it == leaving.end()) {
+      std::ostringstream os;
+      const Vec2 x = m.branch_points[h.target].position;
+      os << "region of element " << h.region << " is open at (" << x.x << ", " << x.y << ")";
+      return fail(os.str());
+    }
+    h.next = it->second;
+    m.half_edges[it->second].prev = i;
+  }
+  return m;
+}
+
+}  // namespace matmesh::mat

@@ -1,0 +1,65 @@
+// Distance functions, exact bisectors and equidistant points of MAT elements (Gursoy & Patrikalakis
+// 3.2: "the MA consists of straight line segments and arcs of conics"; branch points as intersections
+// of branches, "line to line, line to conic, conic to conic"). Internal to the mat stage.
+//
+// Every element is reduced to a Site, the signed distance to its supporting curve, positive on the
+// material side near the element: a point (reflex vertex, or an element's end point), a circle (an arc;
+// `sigma` +1 when concave: the material lies outside the circle, -1 when convex) or a line. Where two
+// sites' distances agree is a line or a conic with a focus at a point or circle centre; where three
+// agree is found from two linear equations in (x, y, r) and one quadric (the Apollonius problem).
+#pragma once
+
+#include <matmesh/mat.hpp>
+
+#include <array>
+
+namespace matmesh::mat {
+
+struct Site {
+  enum class Kind { Point, Circle, Line };
+  Kind kind = Kind::Point;
+  Vec2 p;              // the point; the circle's centre; a point of the line
+  Vec2 n;              // line: unit normal towards the material
+  double radius = 0.0; // circle
+  int sigma = 1;       // circle: +1 concave (distance |x-c| - R), -1 convex (R - |x-c|)
+
+  static Site point(Vec2 p) { return {Kind::Point, p, {}, 0.0, 1}; }
+  static Site circle(Vec2 c, double r, int sigma) { return {Kind::Circle, c, {}, r, sigma}; }
+  /// The line through a and b with the material on the left of a→b.
+  static Site line(Vec2 a, Vec2 b);
+
+  bool circular() const { return kind != Kind::Line; }
+  /// Point: |x - p|. Circle: sigma (|x - c| - R). Line: n·(x - p).
+  double dist(Vec2 x) const;
+};
+
+/// The supporting site of a MAT element (a line, an arc's circle, a reflex vertex's point).
+Site siteOf(const MatElement& e);
+
+/// The bisector of two sites: where a.dist == b.dist, with the radius function giving that common
+/// distance. Lines: the angle bisector (parameter increasing into the material, r = 0 at the
+/// intersection), the mid-parallel of antiparallel lines (r constant), the perpendicular bisector of
+/// two points. A point on the other site's curve (an element's own end point, a G1 joint) gives the
+/// normal there, r = t. Conics: polar about a's focus, or b's when only b is circular.
+/// `ok` is false when the two distances never agree (parallel lines facing the same way, and the like).
+struct Bisector {
+  MaCurve curve;
+  RadiusFunction r;
+  bool ok = false;
+};
+Bisector bisector(const Site& a, const Site& b, double tol);
+
+/// A point where three site distances agree, and the common distance r.
+struct Equidistant {
+  Vec2 x;
+  double r = 0.0;
+};
+
+/// All points with a.dist == b.dist == c.dist == r >= -tol (and |x - centre| >= -tol for circles);
+/// none when the three curves have no such point, or infinitely many (rank-deficient). `tol` is an
+/// absolute length. Where a point site lies on a line or circle site (an element's end point), the
+/// pair's equidistant set is the normal there, and the solver uses that normal instead of the
+/// singular quadric.
+int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::array<Equidistant, 4>& out);
+
+}  // namespace matmesh::mat

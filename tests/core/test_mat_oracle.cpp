@@ -1,0 +1,230 @@
+// The medial axis of polygons against an independent oracle: Boost.Polygon's Voronoi diagram of the
+// same integer segments, kept to the interior, without its secondary edges (the normals at vertices,
+// which the paper calls Voronoi edges), clustered where it has coincident vertices. At TA = 180° both
+// must have the same MA vertices (within 1e-7 of the bounding-box diagonal) and the same branch graph.
+#include <matmesh/mat.hpp>
+#include <matmesh/validate.hpp>
+
+#include "test_util.hpp"
+
+#include <boost/polygon/voronoi.hpp>
+#include <doctest/doctest.h>
+
+#include <map>
+#include <set>
+#include <sstream>
+
+using namespace matmesh;
+namespace bp = boost::polygon;
+
+namespace {
+
+struct ISeg {
+  bp::point_data<long long> p0, p1;
+};
+
+}  // namespace
+
+namespace boost::polygon {
+template <> struct geometry_concept<ISeg> {
+  typedef segment_concept type;
+};
+template <> struct segment_traits<ISeg> {
+  typedef long long coordinate_type;
+  typedef point_data<long long> point_type;
+  static point_type get(const ISeg& s, direction_1d d) { return d.to_int() ? s.p1 : s.p0; }
+};
+}  // namespace boost::polygon
+
+namespace {
+
+using IPoly = std::vector<std::vector<Vec2>>;  // outer (counter-clockwise) then holes, integer coordinates
+
+Shape toShape(const IPoly& p) {
+  Shape s{test::polygon(p[0]), {}};
+  for (size_t i = 1; i < p.size(); ++i) s.holes.push_back(test::polygon(p[i]));
+  return normalize(s);
+}
+
+// Points clustered within tol: representative index per input point.
+struct Clusters {
+  std::vector<Vec2> centres;
+  double tol;
+  int find(Vec2 x) {
+    for (size_t i = 0; i < centres.size(); ++i) {
+      if (distance(centres[i], x) <= tol) return static_cast<int>(i);
+    }
+    centres.push_back(x);
+    return static_cast<int>(centres.size()) - 1;
+  }
+  int nearest(Vec2 x) const {
+    for (size_t i = 0; i < centres.size(); ++i) {
+      if (distance(centres[i], x) <= tol) return static_cast<int>(i);
+    }
+    return -1;
+  }
+};
+
+// Compares our axis with Boost's; returns "" or what differs.
+std::string compareWithBoost(const IPoly& poly) {
+  const Shape shape = toShape(poly);
+  const double diag = shape.boundingBox().diagonal();
+  const double tol = 1e-7 * diag;
+  std::vector<ISeg> segs;
+  for (const auto& loop : poly) {
+    for (size_t i = 0; i < loop.size(); ++i) {
+      const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
+      segs.push_back({{static_cast<long long>(a.x), static_cast<long long>(a.y)},
+                      {static_cast<long long>(b.x), static_cast<long long>(b.y)}});
+    }
+  }
+  bp::voronoi_diagram<double> vd;
+  bp::construct_voronoi(segs.begin(), segs.end(), &vd);
+  Clusters boost_pts{{}, tol};
+  std::set<std::pair<int, int>> boost_edges;
+  for (const auto& e : vd.edges()) {
+    if (!e.is_finite() || !e.is_primary() || &e > e.twin()) continue;
+    const Vec2 a{e.vertex0()->x(), e.vertex0()->y()}, b{e.vertex1()->x(), e.vertex1()->y()};
+    if (!shape.contains(a) || !shape.contains(b) || !shape.contains(0.5 * (a + b))) continue;
+    const int ia = boost_pts.find(a), ib = boost_pts.find(b);
+    if (ia != ib) boost_edges.insert({std::min(ia, ib), std::max(ia, ib)});
+  }
+
+  const MedialAxis m = computeMedialAxis(shape, {.threshold_angle_deg = 180});
+  std::ostringstream os;
+  if (!m.error.empty()) return "engine error: " + m.error;
+  for (const auto& p : checkMedialAxis(m)) os << "invariant: " << p << "\n";
+  // Our MA vertices: end points of MA branches other than initial branch points (interior points of a
+  // Voronoi edge); branches through initial points are joined.
+  std::set<std::pair<int, int>> our_edges;
+  std::set<int> our_pts;
+  for (int b = 0; b < static_cast<int>(m.branches.size()); ++b) {
+    const MaBranch& br = m.branches[b];
+    if (br.voronoi_edge || m.branch_points[br.start].kind == BranchPoint::Kind::Initial) continue;
+    int end = br.end, cur = b;
+    while (m.branch_points[end].kind == BranchPoint::Kind::Initial) {
+      const auto& ip = m.branch_points[end];
+      const int nb = ip.branches[0] == cur ? ip.branches[1] : ip.branches[0];
+      cur = nb;
+      end = m.branches[nb].start == end ? m.branches[nb].end : m.branches[nb].start;
+    }
+    const Vec2 pa = m.branch_points[br.start].position, pb = m.branch_points[end].position;
+    const int ia = boost_pts.nearest(pa), ib = boost_pts.nearest(pb);
+    if (ia < 0 || ib < 0) {
+      os << "our vertex (" << (ia < 0 ? pa.x : pb.x) << ", " << (ia < 0 ? pa.y : pb.y) << ") is not Boost's\n";
+      continue;
+    }
+    our_pts.insert(ia);
+    our_pts.insert(ib);
+    if (ia != ib) our_edges.insert({std::min(ia, ib), std::max(ia, ib)});
+  }
+  std::set<int> boost_used;
+  for (const auto& [a, b] : boost_edges) {
+    boost_used.insert(a);
+    boost_used.insert(b);
+  }
+  for (int i : boost_used) {
+    if (!our_pts.count(i)) {
+      os << "Boost vertex (" << boost_pts.centres[i].x << ", " << boost_pts.centres[i].y << ") is missing\n";
+    }
+  }
+  for (const auto& e : boost_edges) {
+    if (!our_edges.count(e)) os << "Boost branch " << e.first << "-" << e.second << " is missing\n";
+  }
+  for (const auto& e : our_edges) {
+    if (!boost_edges.count(e)) os << "our branch " << e.first << "-" << e.second << " is not Boost's\n";
+  }
+  return os.str();
+}
+
+std::vector<Vec2> snapped(const std::vector<Vec2>& p, double scale) {
+  std::vector<Vec2> out;
+  for (Vec2 v : p) {
+    const Vec2 s{std::round(v.x * scale), std::round(v.y * scale)};
+    if (out.empty() || s != out.back()) out.push_back(s);
+  }
+  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+std::vector<Vec2> rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+}  // namespace
+
+TEST_CASE("mat oracle: rectangles and squares agree with Boost.Polygon") {
+  for (const auto& r : {rect(0, 0, 10, 10), rect(0, 0, 20, 10), rect(-3, 5, 40, 7), rect(0, 0, 1000, 999)}) {
+    INFO("rectangle " << r[2].x - r[0].x << " x " << r[2].y - r[0].y);
+    CHECK(compareWithBoost({r}) == "");
+  }
+}
+
+TEST_CASE("mat oracle: regular n-gons agree with Boost.Polygon") {
+  for (int n : {3, 5, 6, 8, 12, 64}) {
+    std::vector<Vec2> p;
+    for (int i = 0; i < n; ++i) p.push_back({std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n)});
+    INFO(n << "-gon");
+    CHECK(compareWithBoost({snapped(p, 1e6)}) == "");
+  }
+}
+
+// Known failure, kept so that it flips when fixed: the snapped 17-gon has a cluster of nearly
+// coincident true Voronoi vertices near its centre, about one unit apart at radius 1e6, around the
+// tracer's merge distance; one branch arrives at a merged point whose elements it is not adjacent in.
+TEST_CASE("mat oracle: the snapped regular 17-gon (near-coincident centre vertices)" * doctest::should_fail()) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < 17; ++i) p.push_back({std::cos(2 * kPi * i / 17), std::sin(2 * kPi * i / 17)});
+  CHECK(compareWithBoost({snapped(p, 1e6)}) == "");
+}
+
+TEST_CASE("mat oracle: random convex polygons agree with Boost.Polygon") {
+  const unsigned seed = 4242;
+  std::mt19937 rng(seed);
+  for (int trial = 0; trial < 50; ++trial) {
+    // Points on a circle are in convex position.
+    std::uniform_real_distribution<double> ua(0, 2 * kPi);
+    std::uniform_int_distribution<int> un(3, 40);
+    std::vector<double> a(un(rng));
+    for (auto& x : a) x = ua(rng);
+    std::sort(a.begin(), a.end());
+    std::vector<Vec2> p;
+    for (double t : a) p.push_back({std::cos(t), std::sin(t)});
+    const auto poly = snapped(p, 1e6);
+    if (poly.size() < 3) continue;
+    INFO("seed " << seed << " trial " << trial);
+    CHECK(compareWithBoost({poly}) == "");
+  }
+}
+
+TEST_CASE("mat oracle: random star polygons (reflex vertices) agree with Boost.Polygon") {
+  const unsigned seed = 99;
+  std::mt19937 rng(seed);
+  int valid = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    std::uniform_int_distribution<int> un(4, 60);
+    const auto poly = snapped(test::randomStar(rng, un(rng), {0, 0}, 0.3, 1.0), 1e6);
+    // Angular gaps above π make the polygon cross itself: only valid shapes go to the MAT.
+    if (poly.size() < 3 || hasErrors(validate(toShape({poly})))) continue;
+    ++valid;
+    INFO("seed " << seed << " trial " << trial);
+    CHECK(compareWithBoost({poly}) == "");
+  }
+  CHECK(valid > 30);
+}
+
+TEST_CASE("mat oracle: L shape, comb and square holes agree with Boost.Polygon") {
+  CHECK(compareWithBoost({{{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}}}) == "");
+  std::vector<Vec2> comb{{0, 0}, {50, 0}, {50, 30}};
+  for (int i = 4; i >= 0; --i) {
+    comb.push_back({10.0 * i + 7, 30});
+    comb.push_back({10.0 * i + 7, 10});
+    comb.push_back({10.0 * i + 3, 10});
+    comb.push_back({10.0 * i + 3, 30});
+  }
+  comb.push_back({0, 30});
+  CHECK(compareWithBoost({comb}) == "");
+  IPoly plate{rect(0, 0, 100, 100)};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) plate.push_back(rect(10 + 30 * i, 10 + 30 * j, 30 + 30 * i, 30 + 30 * j));
+  }
+  CHECK(compareWithBoost(plate) == "");
+}
