@@ -47,7 +47,10 @@ struct Reader {
 
   Element element(const json& j, const std::string& where) const {
     if (!j.is_object() || j.size() != 1) fail(where, "expected an element {\"line\"|\"arc\"|\"circle\"|\"bezier\"|\"nurbs\": …}");
-    const auto& [kind, v] = *j.items().begin();
+    // Not `*j.items().begin()`: the items() proxy is a temporary and its iterator dangles.
+    const auto first = j.begin();
+    const std::string kind = first.key();
+    const json& v = first.value();
     const std::string at = where + "/" + kind;
     if (kind == "line") {
       const auto p = points(v, at, 2);
