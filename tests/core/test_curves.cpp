@@ -103,3 +103,30 @@ TEST_CASE("curves: distance to elements against dense sampling") {
       CHECK(distanceTo(e, p) == doctest::Approx(brute).epsilon(1e-6));
     }
 }
+
+TEST_CASE("curves: clamping an unclamped rational B-spline keeps the curve and makes its ends control points") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-4, 4), w(0.5, 2);
+  for (int degree = 1; degree <= 4; ++degree) {
+    Nurbs c;
+    c.degree = degree;
+    for (int i = 0; i < 7; ++i) c.points.push_back({u(rng), u(rng)}), c.weights.push_back(w(rng));
+    for (int i = 0; i < 7 + degree + 1; ++i) c.knots.push_back(i * 0.5);
+    REQUIRE(c.check().empty());
+    CHECK_FALSE(c.isClamped());
+    const Nurbs k = c.clamped();
+    CAPTURE(degree);
+    CHECK(k.check().empty());
+    CHECK(k.isClamped());
+    CHECK(distance(k.points.front(), c.at(c.t0())) < 1e-12);
+    CHECK(distance(k.points.back(), c.at(c.t1())) < 1e-12);
+    for (int i = 0; i <= 50; ++i) {
+      const double t = c.t0() + (c.t1() - c.t0()) * i / 50.0;
+      CHECK(distance(k.at(t), c.at(t)) < 1e-12);
+    }
+    Element e = c;
+    setStartPoint(e, {9, 9});
+    CHECK(startPoint(e) == Vec2{9, 9});
+    CHECK(distance(endPoint(e), c.at(c.t1())) < 1e-12);
+  }
+}

@@ -1,24 +1,14 @@
 // libFuzzer target for the .poly reader: any input must either read or fail with io::Error; any other
-// exception, crash or hang is a bug. Reading succeeded → the load pipeline's checks must not crash.
-#include <matmesh/io.hpp>
+// exception, crash or hang is a bug, in the reader or in the load pipeline's steps after it.
+#include "fuzz_pipeline.hpp"
 
 #include <cstdint>
 #include <string_view>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    matmesh::io::Drawing d = matmesh::io::readPoly(text, "fuzz.poly");
-    for (auto& s : d.regions) {
-      matmesh::tidy(s);
-      matmesh::validate(s);
-    }
-    if (!d.loops.empty()) {
-      matmesh::Box box;
-      for (const auto& l : d.loops) box.add(l.boundingBox());
-      matmesh::tidy(d.loops, box.diagonal());
-      if (!matmesh::hasErrors(matmesh::validateLoops(d.loops, box.diagonal()))) matmesh::assembleRegions(d.loops);
-    }
+    matmesh::io::Drawing d = matmesh::io::readPoly(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.poly");
+    exercisePipeline(d);
   } catch (const matmesh::io::Error&) {
   }
   return 0;

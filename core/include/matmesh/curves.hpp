@@ -66,6 +66,11 @@ struct Nurbs {
   std::vector<double> spanBreaks() const;
   /// Checks sizes, monotone knots, positive finite weights, finite points; returns "" or what is wrong.
   std::string check() const;
+  /// True when the end knots have full multiplicity, so the end points are the end control points.
+  bool isClamped() const;
+  /// The same curve with clamped ends (Boehm knot insertion): its first and last control points are then
+  /// its end points. Requires check() to pass.
+  Nurbs clamped() const;
   bool operator==(const Nurbs&) const = default;
 };
 
@@ -91,6 +96,11 @@ double length(const Element& e);
 /// its signed area, for any o; an o near the loop keeps precision for shapes far from (0, 0). Exact for
 /// lines and arcs, Gauss-Legendre per knot span for curves (exact for polynomial curves of degree <= 15).
 double areaContribution(const Element& e, Vec2 origin = {0.0, 0.0});
+/// Moves the element's start (end) point to p, keeping the rest: a line's end, an arc's end point (a full
+/// circle stays full), a curve's end control point (clamping the curve first when it is not clamped).
+/// For snapping end points that already nearly coincide.
+void setStartPoint(Element& e, Vec2 p);
+void setEndPoint(Element& e, Vec2 p);
 /// Unsigned distance from p to the element (curves: sampling and Newton refinement).
 double distanceTo(const Element& e, Vec2 p);
 /// Applies an affine map x -> M x + t with M = [[m00, m01], [m10, m11]]. Arcs stay arcs under

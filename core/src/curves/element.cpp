@@ -118,7 +118,8 @@ Element reversed(const Element& e) {
                                  Nurbs r = c;
                                  std::reverse(r.points.begin(), r.points.end());
                                  std::reverse(r.weights.begin(), r.weights.end());
-                                 const double s = c.knots.front() + c.knots.back();
+                                 // Mirrored about the domain's middle, so the domain stays [t0, t1].
+                                 const double s = c.t0() + c.t1();
                                  for (size_t i = 0; i < c.knots.size(); ++i) r.knots[i] = s - c.knots[c.knots.size() - 1 - i];
                                  return r;
                                }},
@@ -235,6 +236,38 @@ Element transformed(const Element& e, double m00, double m01, double m10, double
                                  return r;
                                }},
                     e);
+}
+
+}  // namespace matmesh
+
+namespace matmesh {
+
+void setStartPoint(Element& e, Vec2 p) {
+  if (auto* l = std::get_if<Line>(&e)) {
+    l->a = p;
+  } else if (auto* a = std::get_if<Arc>(&e)) {
+    const bool full = a->isFullCircle();
+    a->start = p;
+    if (full) a->end = p;
+  } else {
+    auto& c = std::get<Nurbs>(e);
+    if (!c.isClamped()) c = c.clamped();
+    c.points.front() = p;
+  }
+}
+
+void setEndPoint(Element& e, Vec2 p) {
+  if (auto* l = std::get_if<Line>(&e)) {
+    l->b = p;
+  } else if (auto* a = std::get_if<Arc>(&e)) {
+    const bool full = a->isFullCircle();
+    a->end = p;
+    if (full) a->start = p;
+  } else {
+    auto& c = std::get<Nurbs>(e);
+    if (!c.isClamped()) c = c.clamped();
+    c.points.back() = p;
+  }
 }
 
 }  // namespace matmesh

@@ -2,6 +2,7 @@
 // Cox-de Boor recursion (Piegl & Tiller, The NURBS Book, algorithms A2.1-A2.3), in homogeneous form.
 #include <matmesh/curves.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 namespace matmesh {
@@ -103,6 +104,69 @@ std::vector<double> Nurbs::spanBreaks() const {
   for (size_t i = degree; i <= points.size(); ++i)
     if (b.empty() || knots[i] > b.back()) b.push_back(knots[i]);
   return b;
+}
+
+bool Nurbs::isClamped() const {
+  const double a = knots[degree], b = knots[points.size()];
+  for (int i = 0; i < degree; ++i)
+    if (knots[i] != a || knots[knots.size() - 1 - i] != b) return false;
+  return true;
+}
+
+namespace {
+
+// Inserts knot u once (Boehm's algorithm on homogeneous control points).
+void insertKnot(Nurbs& c, double u) {
+  const int p = c.degree;
+  const size_t k = findSpan(c, u, false);
+  std::vector<Vec2> hp(c.points.size());
+  for (size_t i = 0; i < hp.size(); ++i) hp[i] = c.points[i] * c.weights[i];
+  std::vector<Vec2> np;
+  std::vector<double> nw;
+  for (size_t i = 0; i <= c.points.size(); ++i) {
+    if (i + p <= k) {
+      np.push_back(hp[i]), nw.push_back(c.weights[i]);
+    } else if (i > k) {
+      np.push_back(hp[i - 1]), nw.push_back(c.weights[i - 1]);
+    } else {
+      const double den = c.knots[i + p] - c.knots[i];
+      const double a = den > 0 ? (u - c.knots[i]) / den : 0.0;
+      np.push_back(a * hp[i] + (1 - a) * hp[i - 1]);
+      nw.push_back(a * c.weights[i] + (1 - a) * c.weights[i - 1]);
+    }
+  }
+  for (size_t i = 0; i < np.size(); ++i) np[i] /= nw[i];
+  c.points = std::move(np);
+  c.weights = std::move(nw);
+  c.knots.insert(c.knots.begin() + static_cast<long>(k) + 1, u);
+}
+
+// Clamps the start: u = t0 gets multiplicity p, then the control points before it are dropped.
+void clampStart(Nurbs& c) {
+  const int p = c.degree;
+  const double u = c.t0();
+  int s = static_cast<int>(std::count(c.knots.begin(), c.knots.end(), u));
+  for (; s < p; ++s) insertKnot(c, u);
+  // Knots [first, first + p) equal u; the curve starts at control point `first - 1`... expressed in the
+  // knot layout: keep knots from first - 1 on, with that knot set to u too.
+  const size_t first = static_cast<size_t>(std::find(c.knots.begin(), c.knots.end(), u) - c.knots.begin());
+  const size_t drop = first + s - 1 - p;  // index of the control point that is the start
+  c.points.erase(c.points.begin(), c.points.begin() + static_cast<long>(drop));
+  c.weights.erase(c.weights.begin(), c.weights.begin() + static_cast<long>(drop));
+  c.knots.erase(c.knots.begin(), c.knots.begin() + static_cast<long>(drop));
+  c.knots.front() = u;
+}
+
+Nurbs reversedCurve(const Nurbs& c) { return std::get<Nurbs>(reversed(Element{c})); }
+
+}  // namespace
+
+Nurbs Nurbs::clamped() const {
+  Nurbs c = *this;
+  clampStart(c);
+  c = reversedCurve(c);
+  clampStart(c);
+  return reversedCurve(c);
 }
 
 std::string Nurbs::check() const {

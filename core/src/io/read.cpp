@@ -18,21 +18,6 @@ std::string fmt(Vec2 p) {
   return s.str();
 }
 
-// Replaces an element's start or end point (used to snap chained end points together exactly).
-void setStart(Element& e, Vec2 p) {
-  if (auto* l = std::get_if<Line>(&e)) l->a = p;
-  else if (auto* a = std::get_if<Arc>(&e)) {
-    const bool full = a->isFullCircle();
-    a->start = p;
-    if (full) a->end = p;
-  } else std::get<Nurbs>(e).points.front() = p;
-}
-void setEnd(Element& e, Vec2 p) {
-  if (auto* l = std::get_if<Line>(&e)) l->b = p;
-  else if (auto* a = std::get_if<Arc>(&e)) a->end = p;
-  else std::get<Nurbs>(e).points.back() = p;
-}
-
 std::string lowerExtension(const std::string& path) {
   const auto dot = path.find_last_of('.');
   const auto slash = path.find_last_of('/');
@@ -85,7 +70,11 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
     bool operator==(const Key&) const = default;
   };
   struct KeyHash {
-    size_t operator()(const Key& k) const { return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL); }
+    size_t operator()(const Key& k) const {
+      // Unsigned arithmetic: wraps instead of overflowing.
+      return static_cast<size_t>(static_cast<unsigned long long>(k.x) * 73856093ULL ^
+                                 static_cast<unsigned long long>(k.y) * 19349663ULL);
+    }
   };
   std::unordered_map<Key, std::vector<int>, KeyHash> grid;
   std::vector<Vec2> vertex_point;
@@ -93,7 +82,10 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
   for (size_t k = 0; k < 2 * n; ++k) {
     const Vec2 p = k % 2 == 0 ? startPoint(elements[k / 2]) : endPoint(elements[k / 2]);
     if (!isFinite(p)) throw Error(name + ": element end point is not finite" + origin(k / 2));
-    const Key key{static_cast<long long>(std::floor(p.x / cell)), static_cast<long long>(std::floor(p.y / cell))};
+    const double kx = std::floor(p.x / cell), ky = std::floor(p.y / cell);
+    if (!(std::abs(kx) < 1e18 && std::abs(ky) < 1e18))
+      throw Error(name + ": coordinates too large for the gap tolerance at " + fmt(p) + origin(k / 2));
+    const Key key{static_cast<long long>(kx), static_cast<long long>(ky)};
     int found = -1;
     double best = gap;
     for (long long dx = -1; dx <= 1; ++dx)
@@ -137,8 +129,8 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
       Element e = forward ? elements[cur] : reversed(elements[cur]);
       const int from = end_vertex[2 * cur + (forward ? 0 : 1)];
       const int to = end_vertex[2 * cur + (forward ? 1 : 0)];
-      setStart(e, vertex_point[from]);
-      setEnd(e, vertex_point[to]);
+      setStartPoint(e, vertex_point[from]);
+      setEndPoint(e, vertex_point[to]);
       loop.elements.push_back(std::move(e));
       const auto& at = ends_at[to];
       const int here = static_cast<int>(2 * cur + (forward ? 1 : 0));

@@ -363,9 +363,7 @@ std::vector<Issue> tidyLoop(Loop& loop, int li, bool loose, double diagonal, con
     const Vec2 end = endPoint(kept[i]);
     Element& next = kept[(i + 1) % n];
     if (startPoint(next) == end || !(distance(startPoint(next), end) <= tol.gap * diagonal)) continue;
-    if (auto* l = std::get_if<Line>(&next)) l->a = end;
-    else if (auto* a = std::get_if<Arc>(&next)) a->start = end;
-    else std::get<Nurbs>(next).points.front() = end;
+    setStartPoint(next, end);
   }
   loop.elements = std::move(kept);
   return warnings;
