@@ -215,10 +215,13 @@ double distanceTo(const Element& e, Vec2 p) {
 
 Element transformed(const Element& e, double m00, double m01, double m10, double m11, Vec2 t) {
   auto map = [&](Vec2 p) { return Vec2{m00 * p.x + m01 * p.y + t.x, m10 * p.x + m11 * p.y + t.y}; };
-  const double det = m00 * m11 - m01 * m10;
-  // A similarity has orthogonal columns of equal length.
-  const double c0 = m00 * m00 + m10 * m10, c1 = m01 * m01 + m11 * m11, c01 = m00 * m01 + m10 * m11;
-  const bool similarity = std::abs(c0 - c1) <= 1e-12 * (c0 + c1) && std::abs(c01) <= 1e-12 * (c0 + c1);
+  // A similarity has orthogonal columns of equal length; tested on the matrix scaled by its first
+  // column's length, so that tiny or huge scales neither underflow nor overflow.
+  const double scale = std::hypot(m00, m10);
+  const double n00 = m00 / scale, n10 = m10 / scale, n01 = m01 / scale, n11 = m11 / scale;
+  const double det = n00 * n11 - n01 * n10;
+  const double c1 = n01 * n01 + n11 * n11, c01 = n00 * n01 + n10 * n11;
+  const bool similarity = scale > 0 && std::abs(1 - c1) <= 2e-12 && std::abs(c01) <= 1e-12;
   return std::visit(Overloaded{[&](const Line& l) -> Element { return Line{map(l.a), map(l.b)}; },
                                [&](const Arc& a) -> Element {
                                  if (!similarity) return transformed(arcToNurbs(a), m00, m01, m10, m11, t);
@@ -226,7 +229,7 @@ Element transformed(const Element& e, double m00, double m01, double m10, double
                                  r.center = map(a.center);
                                  r.start = map(a.start);
                                  r.end = a.isFullCircle() ? r.start : map(a.end);
-                                 r.radius = a.radius * std::sqrt(std::abs(det));
+                                 r.radius = a.radius * scale;
                                  r.ccw = det > 0 ? a.ccw : !a.ccw;
                                  return r;
                                },
