@@ -11,7 +11,9 @@ constexpr double kDefaultCurveTolerance = 1e-4;
 
 /// Lines and arcs within Hausdorff distance `tolerance` (absolute) of the curve, from its start to its
 /// end, tangent-continuous wherever the curve is (G1 joints inside smooth spans, breaks kept at
-/// corners), with few pieces. Degenerate (collinear) spans become lines.
+/// corners), with few pieces. Degenerate (collinear) spans become lines. A turn within a tenth of the
+/// tolerance (a cusp, a near-cusp's tip) counts as a corner. Tolerances below 1e-10 of the curve's size
+/// (or not positive) are raised to that; a curve failing check() gives its end control points' chord.
 std::vector<Element> approximateCurve(const Nurbs& curve, double tolerance);
 
 /// Every curve of every loop replaced by its approximation; lines and arcs are kept. `tolerance` is
