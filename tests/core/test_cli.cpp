@@ -110,3 +110,40 @@ TEST_CASE("cli: a missing file is an input error") {
   CHECK(r.code == 1);
   CHECK(r.err.find("error: /nonexistent/shape.json: cannot open") == 0);
 }
+
+TEST_CASE("cli: info on font glyphs and DXF drawings gives fontTools' and the exact areas within 1e-6") {
+  // FILE REGIONS HOLES AREA lines written by the generators from independent sources.
+  constexpr size_t kAnyHoles = ~size_t{0};  // the DXF list does not count holes
+  struct Expect {
+    std::string file;
+    size_t regions, holes;
+    double area;
+  };
+  std::vector<Expect> cases;
+  std::ifstream glyphs(std::string(MATMESH_TEST_DATA) + "/svg/glyphs.txt");
+  for (std::string line; std::getline(glyphs, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    Expect e;
+    in >> e.file >> e.regions >> e.holes >> e.area;
+    e.file = std::string(MATMESH_TEST_DATA) + "/svg/" + e.file;
+    cases.push_back(e);
+  }
+  const auto dxf = nlohmann::json::parse(std::ifstream(std::string(MATMESH_TEST_DATA) + "/dxf/expected.json"));
+  for (const auto& [name, v] : dxf.items())
+    if (v.contains("area") && v.contains("regions"))
+      cases.push_back({std::string(MATMESH_TEST_DATA) + "/dxf/" + name, v["regions"].get<size_t>(),
+                       v.value("holes", kAnyHoles), v["area"].get<double>()});
+  REQUIRE(cases.size() >= 10);
+  for (const auto& e : cases) {
+    CAPTURE(e.file);
+    const Run r = run("info --json '" + e.file + "'");
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["regions"].size() == e.regions);
+    size_t holes = 0;
+    for (const auto& reg : j["regions"]) holes += reg["holes"].get<size_t>();
+    if (e.holes != kAnyHoles) CHECK(holes == e.holes);
+    CHECK(j["area"].get<double>() == doctest::Approx(e.area).epsilon(1e-6));
+  }
+}

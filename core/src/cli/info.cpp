@@ -59,6 +59,7 @@ void runInfo(const std::string& input, bool as_json, double curve_tolerance) {
     std::cout << out.dump(2) << "\n";
     return;
   }
+  std::cout.precision(12);
   std::cout << input << ": " << loaded.regions.size() << " region(s), area " << total << ", valid\n";
   size_t i = 0;
   for (const auto& r : out["regions"]) {
@@ -92,6 +93,10 @@ void addInfo(CLI::App& app) {
       runInfo(*input, *as_json, *tol);
     } catch (const io::Error& e) {
       std::cerr << "error: " << e.what() << "\n";
+      setExitCode(1);
+    } catch (const std::exception& e) {
+      // A bug, not bad input; still one line naming the file, never a crash.
+      std::cerr << "error: " << *input << ": internal error: " << e.what() << "\n";
       setExitCode(1);
     }
   });
