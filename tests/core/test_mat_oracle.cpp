@@ -167,10 +167,10 @@ TEST_CASE("mat oracle: regular n-gons agree with Boost.Polygon") {
   }
 }
 
-// Known failure, kept so that it flips when fixed: the snapped 17-gon has a cluster of nearly
-// coincident true Voronoi vertices near its centre, about one unit apart at radius 1e6, around the
-// tracer's merge distance; one branch arrives at a merged point whose elements it is not adjacent in.
-TEST_CASE("mat oracle: the snapped regular 17-gon (near-coincident centre vertices)" * doctest::should_fail()) {
+// The snapped 17-gon has a cluster of nearly coincident true Voronoi vertices near its centre, about
+// one unit apart at radius 1e6: the same vertex computed from two triples lands at two positions,
+// each admitting a fourth element, which the tracer must recognise as one vertex.
+TEST_CASE("mat oracle: the snapped regular 17-gon (near-coincident centre vertices)") {
   std::vector<Vec2> p;
   for (int i = 0; i < 17; ++i) p.push_back({std::cos(2 * kPi * i / 17), std::sin(2 * kPi * i / 17)});
   CHECK(compareWithBoost({snapped(p, 1e6)}) == "");
@@ -227,4 +227,26 @@ TEST_CASE("mat oracle: L shape, comb and square holes agree with Boost.Polygon")
     for (int j = 0; j < 3; ++j) plate.push_back(rect(10 + 30 * i, 10 + 30 * j, 30 + 30 * i, 30 + 30 * j));
   }
   CHECK(compareWithBoost(plate) == "");
+}
+
+// Spiky random stars of 1,000 vertices (radii 0.3..1 of 1e6, integer coordinates): nearly flat reflex
+// vertices whose two normals end at nearly coincident vertices, and near-coincident vertex clusters.
+std::vector<Vec2> spikyStar(unsigned seed) {
+  std::mt19937 rng(seed);
+  return snapped(test::randomStar(rng, 1000, {0, 0}, 0.3, 1.0), 1e6);
+}
+
+TEST_CASE("mat oracle: 1,000-vertex random star polygons agree with Boost.Polygon") {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const auto poly = spikyStar(seed);
+    REQUIRE_FALSE(hasErrors(validate(toShape({poly}))));
+    INFO("seed " << seed);
+    CHECK(compareWithBoost({poly}) == "");
+  }
+}
+
+// Known failure, kept so that it flips when fixed: a branch point of seed 4 has an element 20 units
+// (1e-5 of the diagonal) farther than its radius, from a merge of two computed positions of a vertex.
+TEST_CASE("mat oracle: the 1,000-vertex random star of seed 4" * doctest::should_fail()) {
+  CHECK(compareWithBoost({spikyStar(4)}) == "");
 }

@@ -16,10 +16,15 @@
 //  - arcs need nothing but their site (sites.hpp) and their distance function;
 //  - the offset stages follow from the radius function afterwards (initial: local minima of r along a
 //    branch; intermediate: fronts merging; final: local maxima), exactly, without simulating fronts.
-// The intrusion query scans all elements for now (O(n) per branch, O(n²) in all); a spatial index over
-// element boxes with discs swept along the branch is the next step to O(n log n) (see the report).
+// The intrusion query is local: an element that ends the branch at parameter t touches the disc of
+// radius r(t) there, so only elements whose boxes meet the box of the discs swept along the piece
+// travelled so far need testing. The piece grows by doubling until the nearest end found lies within it
+// (a uniform grid over element boxes answers the box queries), which costs about the elements near the
+// branch instead of all of them.
+#include <matmesh/curves.hpp>
 #include <matmesh/mat.hpp>
 
+#include "../geometry/box_grid.hpp"
 #include "diagram.hpp"
 
 #include <algorithm>
@@ -44,28 +49,74 @@ struct Node {
 
 using Edge = mat::DiagramEdge;
 
+Box elementBox(const MatElement& e) {
+  Box b;
+  if (e.kind == MatElement::Kind::Arc) {
+    return boundingBox(Element{Arc{e.center, e.radius, e.start, e.end, e.ccw}});
+  }
+  b.add(e.start);
+  b.add(e.end);
+  return b;
+}
+
 struct Tracer {
   const std::vector<MatElement>& el;
   std::vector<Site> sites;
   double diag = 1.0, tol = 1e-9;  // tol: absolute, equality of distances and positions
+  double mean_length = 0.0;       // of the elements: the first piece of a branch searched for its end
+  BoxGrid index;
+  Box all_;  // the elements' bounds
+  std::vector<int> tested;  // tested[g] == the number of the trace that last solved for element g
+  int trace_count = 0;
   std::vector<Node> nodes;
   std::vector<Edge> edges;
   std::unordered_map<long long, std::vector<int>> grid;
   double cell = 1.0;
+  // A branch to trace: between elements `right` and `left` of the node (counter-clockwise), looked up
+  // again when the job runs, as merging may have re-ordered the node's elements.
   struct Job {
-    int node, slot;
+    int node, right, left;
   };
+  std::vector<std::vector<int>> nodes_of;  // nodes_of[e]: the interior and boundary nodes at element e
   std::deque<Job> jobs;
   std::string error;
 
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
-      : el(elements), diag(diagonal), tol(tolerance), cell(std::max(16 * tolerance, 1e-300)) {
-    for (const auto& e : el) sites.push_back(mat::siteOf(e));
+      : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
+        tested(elements.size(), -1), cell(std::max(16 * tolerance, 1e-300)), nodes_of(elements.size()) {
+    for (int i = 0; i < static_cast<int>(el.size()); ++i) {
+      sites.push_back(mat::siteOf(el[i]));
+      mean_length += distance(el[i].start, el[i].end);
+      if (el[i].kind == MatElement::Kind::Line) {
+        index.insertSegment(i, el[i].start, el[i].end);
+      } else {
+        index.insert(i, elementBox(el[i]));
+      }
+    }
+    mean_length /= std::max<size_t>(el.size(), 1);
+    index.finish();
+    all_ = bounds(el);
+  }
+
+  static Box bounds(const std::vector<MatElement>& elements) {
+    Box b;
+    for (const auto& e : elements) {
+      const Box eb = elementBox(e);
+      b.add(eb.min);
+      b.add(eb.max);
+    }
+    return b;
   }
 
   // One length decides everything: two points closer than this are one branch point, and an element
   // this close to a point's radius is at the point.
   double near() const { return 8 * tol; }
+  // Two computed positions of one Voronoi vertex of radius r sharing three or more elements (three
+  // lines have one equidistant point on their material sides) may lie this far apart where the vertex
+  // is ill-conditioned (nearly parallel bisectors, a nearly flat reflex vertex, a near-regular
+  // polygon): an element admitted at distance r + near() from one position lies on a disc through the
+  // other, which differs to second order, by up to sqrt(2 r near()) along the branch.
+  double reach(double r) const { return 2 * std::sqrt(2 * std::max(r, near()) * near()); }
 
   long long key(long long i, long long j) const { return i * 73856093LL ^ j * 19349663LL; }
 
@@ -89,31 +140,126 @@ struct Tracer {
     const long long i = static_cast<long long>(std::floor(n.x.x / cell));
     const long long j = static_cast<long long>(std::floor(n.x.y / cell));
     grid[key(i, j)].push_back(id);
+    for (int e : n.order) nodes_of[e].push_back(id);
     nodes.push_back(std::move(n));
     return id;
   }
 
-  // Elements at distance r from x, counter-clockwise by the direction of their nearest points; elements
-  // sharing a nearest point (a vertex) follow the loop order, as seen from inside the material.
-  std::vector<int> aroundPoint(Vec2 x, double r, int a, int b, int c) const {
-    struct Foot {
-      int e;
-      double angle;
-      Vec2 q;
-    };
-    std::vector<Foot> feet;
-    for (int e = 0; e < static_cast<int>(el.size()); ++e) {
-      // The supporting curve at distance r too: a segment whose nearest point is its end point counts
-      // only on its normal there (not where a reflex vertex beyond that end is the nearer element).
-      const Vec2 q = closestPoint(el[e], x);
-      const double slack = near();
-      if (e == a || e == b || e == c ||
-          (std::abs(distance(q, x) - r) <= slack && std::abs(sites[e].dist(x) - r) <= slack)) {
-        feet.push_back({e, std::atan2(q.y - x.y, q.x - x.x), q});
+  static int slotOf(const std::vector<int>& order, int a, int b) {
+    const int k = static_cast<int>(order.size());
+    for (int s = 0; s < k; ++s) {
+      if (order[s] == a && order[(s + 1) % k] == b) return s;
+    }
+    return -1;
+  }
+
+  // An interior node within reach(r) of x at radius r sharing at least three of the elements `around`:
+  // the same vertex computed from another triple.
+  int sameVertex(Vec2 x, double r, const std::vector<int>& around) const {
+    if (around.size() < 3) return -1;
+    int pivot = around[0];
+    for (int e : around) {
+      if (nodes_of[e].size() < nodes_of[pivot].size()) pivot = e;
+    }
+    int best = -1;
+    for (int id : nodes_of[pivot]) {
+      const Node& m = nodes[id];
+      if (m.boundary || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) continue;
+      int common = 0;
+      for (int e : around) common += std::find(m.order.begin(), m.order.end(), e) != m.order.end();
+      if (common >= 3 && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
+    }
+    return best;
+  }
+
+  // Gives interior node `id` the elements of its order and `more`, re-sorted around it; the branches
+  // already attached keep their element pairs, and the new pairs become jobs. False when an attached
+  // pair is no longer adjacent (the node's branches are inconsistent).
+  bool merge(int id, const std::vector<int>& more) {
+    Node& n = nodes[id];
+    std::vector<int> all = n.order;
+    for (int e : more) {
+      if (std::find(all.begin(), all.end(), e) == all.end()) {
+        all.push_back(e);
+        nodes_of[e].push_back(id);
       }
     }
+    std::vector<Foot> feet;
+    for (int e : all) feet.push_back(footOf(e, n.x));
+    const std::vector<int> order = orderFeet(std::move(feet));
+    std::vector<char> attached(order.size(), 0);
+    const int k = static_cast<int>(n.order.size());
+    for (int s = 0; s < k; ++s) {
+      if (!n.attached[s]) continue;
+      const int found = slotOf(order, n.order[s], n.order[(s + 1) % k]);
+      if (found < 0) return false;
+      attached[found] = 1;
+    }
+    n.order = order;
+    n.attached = attached;
+    for (size_t s = 0; s < order.size(); ++s) {
+      if (!attached[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
+    }
+    return true;
+  }
+
+  // Elements at distance r from x, counter-clockwise by the direction of their nearest points; elements
+  // sharing a nearest point (a vertex) follow the loop order, as seen from inside the material.
+  struct Foot {
+    int e;
+    double angle;
+    Vec2 q;
+  };
+  // Element e is at distance r from x as itself: its nearest point at distance r, and for a line or arc
+  // the foot of the perpendicular on its supporting curve at that point (up to near()). A segment whose
+  // nearest point is its end point counts only on its normal there: off the normal, the nearer element
+  // is the vertex (a reflex vertex of its own, or the neighbour across a convex one). Comparing
+  // distances alone would admit the neighbour of a nearly flat reflex vertex at the vertex's branch
+  // points, r (1 - cos θ) being below any tolerance for a small turn θ.
+  bool atDistance(int e, Vec2 x, double r) const {
+    const Vec2 q = closestPoint(el[e], x);
+    if (std::abs(distance(q, x) - r) > near()) return false;
+    if (el[e].kind == MatElement::Kind::ReflexVertex) return true;
+    const Site& s = sites[e];
+    const Vec2 foot = s.kind == Site::Kind::Line
+                          ? x - s.n * s.dist(x)
+                          : s.p + s.radius * (x - s.p) / std::max(distance(x, s.p), 1e-300);
+    return distance(foot, q) <= near();
+  }
+
+  Foot footOf(int e, Vec2 x) const {
+    const Vec2 q = closestPoint(el[e], x);
+    return {e, std::atan2(q.y - x.y, q.x - x.x), q};
+  }
+
+  std::vector<int> aroundPoint(Vec2 x, double r, int a, int b, int c) const {
+    std::vector<Foot> feet;
+    const double slack = near();
+    Box disc;
+    disc.add(x - Vec2{r + slack});
+    disc.add(x + Vec2{r + slack});
+    index.query(disc, [&](int e) {
+      if (e == a || e == b || e == c || atDistance(e, x, r)) feet.push_back(footOf(e, x));
+      return true;
+    });
+    for (int e : {a, b, c}) {
+      if (e >= 0 && std::none_of(feet.begin(), feet.end(), [&](const Foot& f) { return f.e == e; })) {
+        feet.push_back(footOf(e, x));
+      }
+    }
+    return orderFeet(std::move(feet));
+  }
+
+  // Counter-clockwise by angle; a run of feet at one shared nearest point (a vertex) in loop order, the
+  // run kept whole across the angle cut at ±π.
+  std::vector<int> orderFeet(std::vector<Foot> feet) const {
     std::sort(feet.begin(), feet.end(), [](const Foot& f, const Foot& g) { return f.angle < g.angle; });
-    // Runs of one shared nearest point: put them in loop order.
+    for (size_t i = 0; i < feet.size(); ++i) {
+      if (distance(feet[i].q, feet[(i + feet.size() - 1) % feet.size()].q) > near()) {
+        std::rotate(feet.begin(), feet.begin() + i, feet.end());
+        break;
+      }
+    }
     std::vector<int> out;
     for (size_t i = 0; i < feet.size();) {
       size_t j = i + 1;
@@ -136,7 +282,6 @@ struct Tracer {
       out.insert(out.end(), run.begin(), run.end());
       i = j;
     }
-    // The first and last runs may be one run split by the angle cut at ±π.
     return out;
   }
 
@@ -157,6 +302,55 @@ struct Tracer {
     return d;
   }
 
+  // The largest parameter step from t0 in direction dir that stays on the finite curve: up to the
+  // nearer asymptote of a parabola or hyperbola (where ρ's denominator vanishes; beyond it the polar
+  // form runs over the other sheet), a full turn of an ellipse or circle, and for lines twice the
+  // diagonal (no branch inside the shape is longer).
+  double maxStep(const mat::Bisector& b, double t0, int dir) const {
+    const MaCurve& c = b.curve;
+    if (c.kind == MaCurve::Kind::Line) return 2 * diag;
+    if (c.kind == MaCurve::Kind::Ellipse || c.kind == MaCurve::Kind::Circle) return 2 * kPi;
+    const double phi = std::acos(std::clamp(-c.den0 / c.den1, -1.0, 1.0));
+    return std::min(step(b, t0, c.axis + phi, dir), step(b, t0, c.axis - phi, dir));
+  }
+
+  // A box holding the discs of radius r(t) about the curve points from t0 to t1: an element ending the
+  // branch there touches one of them. The whole shape where the piece is unbounded.
+  Box sweptDiscs(const mat::Bisector& b, double t0, double t1) const {
+    const MaCurve& c = b.curve;
+    Box box;
+    double rmax = std::max(b.r(c, t0), b.r(c, t1));
+    if (c.kind == MaCurve::Kind::Line) {
+      box.add(c.at(t0));
+      box.add(c.at(t1));
+      if (b.r.of == RadiusFunction::Of::Hypot && (t0 < 0) != (t1 < 0)) rmax = std::max(rmax, b.r(c, 0.0));
+    } else {
+      // ρ is monotone between the angles axis + kπ; the piece lies in the annular sector of angles
+      // [lo, hi] and radii [ρ_lo, ρ_hi], whose box is reached at those radii, at the ends and at the
+      // axis directions inside.
+      const double lo = std::min(t0, t1), hi = std::max(t0, t1);
+      double rho_lo = std::min(c.rho(t0), c.rho(t1)), rho_hi = std::max(c.rho(t0), c.rho(t1));
+      for (double k = std::ceil((lo - c.axis) / kPi); c.axis + k * kPi < hi; ++k) {
+        const double rho = c.rho(c.axis + k * kPi);
+        rho_lo = std::min(rho_lo, rho);
+        rho_hi = std::max(rho_hi, rho);
+      }
+      if (!(rho_lo >= 0) || !std::isfinite(rho_hi)) return all_;
+      std::vector<double> angles{t0, t1};
+      for (double k = std::ceil(lo / (kPi / 2)); k * (kPi / 2) < hi; ++k) angles.push_back(k * (kPi / 2));
+      for (double a : angles) {
+        box.add(c.origin + rho_lo * Vec2{std::cos(a), std::sin(a)});
+        box.add(c.origin + rho_hi * Vec2{std::cos(a), std::sin(a)});
+      }
+      rmax = std::max(b.r.constant + b.r.slope * rho_lo, b.r.constant + b.r.slope * rho_hi);
+    }
+    if (!std::isfinite(rmax)) return all_;
+    const double grow = std::max(rmax, 0.0) + near();
+    box.min -= Vec2{grow};
+    box.max += Vec2{grow};
+    return box;
+  }
+
   bool equidistantFrom(int e, Vec2 x, double r, double slack) const {
     return std::abs(distanceTo(el[e], x) - r) <= slack;
   }
@@ -172,7 +366,9 @@ struct Tracer {
     e.left = left;
     e.right = right;
     e.bis = mat::bisector(sites[right], sites[left], tol);
-    if (!e.bis.ok) return fail("no bisector of elements " + std::to_string(right) + " and " + std::to_string(left), x0);
+    if (!e.bis.ok) {
+      return fail("no bisector of elements " + std::to_string(right) + " and " + std::to_string(left), x0);
+    }
     const double t0 = e.bis.curve.param(x0);
     // Leave x0 into the angular sector from the right element's nearest point to the left one's.
     int dir = 1;
@@ -196,6 +392,7 @@ struct Tracer {
       }
     }
     const double slack = near();
+    const double s_max = maxStep(e.bis, t0, dir);
     double best = std::numeric_limits<double>::infinity();
     Vec2 bx;
     double br = 0;
@@ -203,7 +400,11 @@ struct Tracer {
     auto consider = [&](Vec2 x, double r, int g) {
       if (!(r >= -slack)) return;
       const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
-      if (!(s > 0) || distance(x, x0) <= near() || s >= best) return;
+      if (!(s > 0) || s > s_max || distance(x, x0) <= near() || s >= best) return;
+      // Another computed position of the start vertex itself (see reach).
+      const auto& at_start = nodes[from].order;
+      const bool own = std::find(at_start.begin(), at_start.end(), g) != at_start.end();
+      if (own && distance(x, x0) <= reach(nodes[from].r)) return;
       if (!equidistantFrom(right, x, r, slack) || !equidistantFrom(left, x, r, slack)) return;
       if (g >= 0 && !equidistantFrom(g, x, r, slack)) return;
       best = s;
@@ -212,11 +413,11 @@ struct Tracer {
       bg = g;
     };
     std::array<mat::Equidistant, 4> sol;
-    for (int g = 0; g < static_cast<int>(el.size()); ++g) {
-      if (g == left || g == right) continue;
+    auto solve = [&](int g) {
+      if (g == left || g == right) return;
       int m = mat::equidistant(sites[right], sites[left], sites[g], tol, sol);
       for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g);
-      if (el[g].kind == MatElement::Kind::ReflexVertex) continue;
+      if (el[g].kind == MatElement::Kind::ReflexVertex) return;
       // Its end points, where they are not reflex vertices (elements of their own).
       for (Vec2 w : {el[g].start, el[g].end}) {
         const bool reflex_start = el[el[g].prev].kind == MatElement::Kind::ReflexVertex && w == el[g].start;
@@ -225,36 +426,66 @@ struct Tracer {
         m = mat::equidistant(sites[right], sites[left], Site::point(w), tol, sol);
         for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g);
       }
-    }
+    };
     // The branch may run down to the boundary vertex where its two elements meet (r = 0 there).
     for (Vec2 w : {el[left].start, el[left].end}) {
-      if ((w == el[right].start || w == el[right].end) && distance(e.bis.curve.at(e.bis.curve.param(w)), w) <= slack) {
+      if ((w == el[right].start || w == el[right].end) &&
+          distance(e.bis.curve.at(e.bis.curve.param(w)), w) <= slack) {
         consider(w, 0.0, -1);
       }
     }
+    // Piece by piece from the start, each twice as long as the one before, the first short (an eighth
+    // of the radius), until the nearest end found lies on the pieces searched: an end on a piece is due
+    // to an element touching one of the piece's discs.
+    ++trace_count;
+    const double length = std::min(mean_length, 1e-3 * diag) + n.r / 8;
+    double searched = 0.0;
+    double reach = std::min(s_max, e.bis.curve.kind == MaCurve::Kind::Line
+                                       ? length
+                                       : length / std::max(e.bis.curve.rho(t0), 1e-300));
+    for (;;) {
+      index.query(sweptDiscs(e.bis, t0 + dir * searched, t0 + dir * reach), [&](int g) {
+        if (tested[g] != trace_count) {
+          tested[g] = trace_count;
+          solve(g);
+        }
+        return true;
+      });
+      if (best <= reach || reach >= s_max) break;
+      searched = reach;
+      reach = std::min({2 * reach, best, s_max});
+    }
     if (!std::isfinite(best)) {
-      return fail("branch of elements " + std::to_string(right) + " and " + std::to_string(left) + " has no end", x0);
+      const std::string pair = std::to_string(right) + " and " + std::to_string(left);
+      return fail("branch of elements " + pair + " has no end", x0);
     }
     e.t_from = t0;
     int to = findNode(bx);
+    std::vector<int> around;
+    if (to < 0) {
+      around = aroundPoint(bx, br, left, right, bg);
+      to = sameVertex(bx, br, around);
+    }
     if (to < 0) {
       Node m;
       m.x = bx;
       m.r = br;
-      m.order = aroundPoint(bx, br, left, right, bg);
+      m.order = around;
       m.attached.assign(m.order.size(), 0);
       to = addNode(std::move(m));
-      for (int s = 0; s < static_cast<int>(nodes[to].order.size()); ++s) jobs.push_back({to, s});
+      const auto& order = nodes[to].order;
+      for (size_t s = 0; s < order.size(); ++s) jobs.push_back({to, order[s], order[(s + 1) % order.size()]});
+    } else if (!nodes[to].boundary && slotOf(nodes[to].order, left, right) < 0) {
+      // The arriving pair is not adjacent at the node found: the elements at the two computed
+      // positions of the vertex differ by what the tolerance admits; the vertex has all of them.
+      if (around.empty()) around = aroundPoint(bx, br, left, right, bg);
+      if (!merge(to, around)) return fail("branch points of elements that do not fit together", bx);
     }
     e.to = to;
     e.t_to = e.bis.curve.param(nodes[to].x);
     // Arriving, the edge is the one from `left` to `right` counter-clockwise around the end node.
     Node& m = nodes[to];
-    const int km = static_cast<int>(m.order.size());
-    int found = -1;
-    for (int s = 0; s < km; ++s) {
-      if (m.order[s] == left && m.order[(s + 1) % km] == right) found = s;
-    }
+    const int found = slotOf(m.order, left, right);
     if (found < 0 || m.attached[found]) {
       std::ostringstream os;
       os << "branch of elements " << right << " and " << left << " arrives at a branch point that "
@@ -298,8 +529,9 @@ struct Tracer {
         n.attached = {0, 1};
       }
       const int id = addNode(std::move(n));
-      for (int s = 0; s < static_cast<int>(nodes[id].order.size()); ++s) {
-        if (!nodes[id].attached[s]) jobs.push_back({id, s});
+      const auto& order = nodes[id].order;
+      for (size_t s = 0; s < order.size(); ++s) {
+        if (!nodes[id].attached[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
       }
     }
   }
@@ -309,7 +541,8 @@ struct Tracer {
     while (!jobs.empty() && error.empty()) {
       const Job j = jobs.front();
       jobs.pop_front();
-      if (!nodes[j.node].attached[j.slot]) trace(j.node, j.slot);
+      const int slot = slotOf(nodes[j.node].order, j.right, j.left);
+      if (slot >= 0 && !nodes[j.node].attached[slot]) trace(j.node, slot);
     }
   }
 };
