@@ -68,3 +68,20 @@ TEST_CASE("shape: non-zero fill rule follows the drawn orientation") {
   REQUIRE(cw.size() == 1);
   CHECK(cw[0].outer.signedArea() > 0);
 }
+
+TEST_CASE("shape: a point on an arc's chord (a half circle's diameter) has the right winding number") {
+  // Two clockwise half circles about (30, -30): the diameter through (40, -30) is both arcs' chord.
+  const Arc upper = Arc::fromAngles({30, -30}, 25, 0, -kPi);
+  Arc lower = Arc::fromAngles({30, -30}, 25, kPi, -kPi);
+  lower.start = upper.end;
+  lower.end = upper.start;
+  const Loop circle_cw{{upper, lower}};
+  for (Vec2 p : {Vec2{40, -30}, Vec2{30, -30}, Vec2{6, -30}, Vec2{54, -30}}) {
+    CAPTURE(p.x);
+    CHECK(windingNumber(circle_cw, p) == -1);
+  }
+  CHECK(windingNumber(circle_cw, {56, -30}) == 0);
+  CHECK(windingNumber(Loop{{Arc::circle({0, 0}, 1)}}, {0, 0}) == 1);
+  CHECK(windingNumber(Loop{{Arc::circle({0, 0}, 1)}}, {0.5, 0}) == 1);  // on the full circle's "chords"
+  CHECK(windingNumber(Loop{{Arc::circle({0, 0}, 1)}}, {-0.5, 0}) == 1);
+}

@@ -10,22 +10,30 @@
 namespace matmesh {
 namespace {
 
+double chordAngle(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 u = a - p, v = b - p;
+  return std::atan2(cross(u, v), dot(u, v));
+}
+
+// Angle subtended at p by the arc of circle (c, r) from angle a0 sweeping `sweep`, whose end points
+// are s and e: the chord's angle, plus a full turn when p lies in the circular segment between chord
+// and arc. A p on the chord itself (the chord's angle is then ±π, either sign) splits the arc in two.
+double arcAngle(Vec2 c, double r, Vec2 s, Vec2 e, double a0, double sweep, Vec2 p, int depth) {
+  const double half = a0 + sweep / 2;
+  const Vec2 mid = c + r * Vec2{std::cos(half), std::sin(half)};
+  const int side = orient(s, e, p);
+  const bool on_chord = side == 0 && dot(s - p, e - p) <= 0;
+  if ((s == e || on_chord) && depth < 8)
+    return arcAngle(c, r, s, mid, a0, sweep / 2, p, depth + 1) + arcAngle(c, r, mid, e, half, sweep / 2, p, depth + 1);
+  double angle = chordAngle(p, s, e);
+  if (distance(p, c) < r && side != 0 && side == orient(s, e, mid)) angle += sweep > 0 ? 2 * kPi : -2 * kPi;
+  return angle;
+}
+
 // Angle subtended at p by the element, signed (counter-clockwise positive).
 double subtendedAngle(const Element& e, Vec2 p) {
-  auto chord = [p](Vec2 a, Vec2 b) {
-    const Vec2 u = a - p, v = b - p;
-    return std::atan2(cross(u, v), dot(u, v));
-  };
-  if (const auto* a = std::get_if<Arc>(&e)) {
-    // The arc and its reversed chord bound a circular segment; p inside it adds a full turn.
-    double angle = chord(a->start, a->end);
-    if (distance(p, a->center) < a->radius) {
-      const Vec2 mid = a->at(0.5);
-      const bool same_side = a->isFullCircle() || orient(a->start, a->end, p) == orient(a->start, a->end, mid);
-      if (same_side) angle += a->ccw ? 2 * kPi : -2 * kPi;
-    }
-    return angle;
-  }
+  auto chord = [p](Vec2 a, Vec2 b) { return chordAngle(p, a, b); };
+  if (const auto* a = std::get_if<Arc>(&e)) return arcAngle(a->center, a->radius, a->start, a->end, a->startAngle(), a->sweep(), p, 0);
   if (const auto* c = std::get_if<Nurbs>(&e)) {
     double angle = 0;
     const auto br = c->spanBreaks();
