@@ -1,0 +1,55 @@
+# Viewer tests; all run in the normal test run without an X server.
+#   matmesh-viewer-scene-tests   the GL-free scene: what is drawn, picking, camera, the draw mode
+#   matmesh-viewer-golden-tests  golden images and pixel assertions, rendered in process with OSMesa.
+#                                Regenerate the goldens on purpose with
+#                                  MATMESH_UPDATE_GOLDENS=1 ctest --test-dir build -R golden
+#   viewer-window-smoke          the real GLFW window under Xvfb (skipped when xvfb-run is missing)
+#   viewer-no-display, viewer-headless-*  the command line's contracts
+file(GLOB SCENE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene_*.cpp)
+add_executable(matmesh-viewer-scene-tests ${SCENE_TEST_SOURCES})
+target_link_libraries(matmesh-viewer-scene-tests PRIVATE matmesh_scene doctest::doctest)
+doctest_discover_tests(matmesh-viewer-scene-tests TEST_PREFIX "viewer-scene/")
+
+add_library(matmesh_image_compare STATIC image_compare.cpp)
+target_include_directories(matmesh_image_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(matmesh_image_compare PUBLIC matmesh_render)
+
+# OSMesa only, never libGL (TOOLCHAIN.md): matmesh_headless brings libOSMesa.
+add_executable(matmesh-viewer-golden-tests golden_test.cpp scene_main.cpp)
+target_link_libraries(matmesh-viewer-golden-tests PRIVATE
+  matmesh_headless matmesh_image_compare doctest::doctest)
+target_compile_definitions(matmesh-viewer-golden-tests PRIVATE
+  MATMESH_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  MATMESH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  MATMESH_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden-out")
+# llvmpipe on every host, so a machine with a GPU renders what the goldens were made with.
+doctest_discover_tests(matmesh-viewer-golden-tests TEST_PREFIX "viewer-golden/"
+                       PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
+
+add_executable(matmesh-viewer-image-diff image_diff_main.cpp)
+target_link_libraries(matmesh-viewer-image-diff PRIVATE matmesh_image_compare)
+
+set(SAMPLE ${PROJECT_SOURCE_DIR}/assets/plate.json)
+add_test(NAME viewer-window-smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_smoke.sh $<TARGET_FILE:matmesh-viewer>
+                 $<TARGET_FILE:matmesh-viewer-image-diff> ${SAMPLE} ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+set_tests_properties(viewer-window-smoke PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "GALLIUM_DRIVER=llvmpipe"
+                     TIMEOUT 120)
+
+add_test(NAME viewer-no-display
+         COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:matmesh-viewer> ${SAMPLE})
+set_tests_properties(viewer-no-display PROPERTIES PASS_REGULAR_EXPRESSION "no window system.*--headless")
+
+# --headless through the window binary's hand-over to matmesh-viewer-headless.
+add_test(NAME viewer-headless-screenshot
+         COMMAND env -u DISPLAY $<TARGET_FILE:matmesh-viewer> --headless --size 640x400
+                 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/headless-plate.png ${SAMPLE})
+set_tests_properties(viewer-headless-screenshot PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
+# A file that does not load: exit code 1 and the reader's one-line error, no picture written.
+add_test(NAME viewer-headless-bad-input
+         COMMAND sh -c "rm -f \"$1\"; \"$0\" --headless --screenshot \"$1\" \"$2\" 2>&1; echo exit=$?; [ ! -e \"$1\" ] || echo written"
+                 $<TARGET_FILE:matmesh-viewer> ${CMAKE_CURRENT_BINARY_DIR}/never.png
+                 ${CMAKE_CURRENT_SOURCE_DIR}/missing.json)
+set_tests_properties(viewer-headless-bad-input PROPERTIES
+  PASS_REGULAR_EXPRESSION "error: [^\n]*missing.json: cannot open[^\n]*\nexit=1" FAIL_REGULAR_EXPRESSION "written"
+  ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")

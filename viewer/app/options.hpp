@@ -1,0 +1,31 @@
+// The command line shared by `matmesh-viewer` (window) and `matmesh-viewer-headless` (OSMesa), so the
+// window can hand `--headless` runs over to the headless binary with the arguments unchanged.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace matmesh::viewer {
+
+struct Options {
+  std::string input;                // shape file; none opens the first shipped sample (assets/)
+  bool headless = false;            // --headless: render with OSMesa, no window system
+  std::string screenshot;           // --screenshot OUT.png: write the last frame and exit
+  int width = 1280, height = 800;   // --size WxH: window or off-screen frame size, pixels
+  std::string stage = "shape";      // --stage: what to show (the stages that exist in this build)
+  int frames = 3;                   // --frames N: frames rendered before the screenshot (>= 2: ImGui's
+                                    //   first frame lacks its resize grips, TOOLCHAIN.md)
+  bool panels = true;               // --no-panels: the canvas alone (golden images)
+  std::vector<std::string> hidden;  // --hide LAYER (repeatable): layers to start hidden
+  bool timing = false;              // --timing: print first and steady frame times (headless)
+};
+
+/// The stages `--stage` accepts. The offset, medial axis and region stages join when the core's mat
+/// stage exists (core/include/matmesh/mat.hpp).
+inline const std::vector<std::string> kStages = {"shape"};
+
+/// Declares the options above on `app`.
+void addOptions(CLI::App& app, Options& options);
+
+}  // namespace matmesh::viewer

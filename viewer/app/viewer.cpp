@@ -1,0 +1,387 @@
+// The viewer's frame: panels, canvas gestures, shortcuts, and rebuilding only the layers whose inputs
+// changed (viewer.hpp).
+#include "app/viewer.hpp"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <matmesh/approximate.hpp>
+#include <matmesh/io.hpp>
+
+#include "app/files.hpp"
+#include "app/keys.hpp"
+#include "panels/panels.hpp"
+#include "render/image.hpp"
+#include "scene/draft_layers.hpp"
+#include "scene/grid.hpp"
+#include "scene/shape_layers.hpp"
+
+namespace matmesh::viewer {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What an empty drawing shows: 100 × 100 units, so the automatic grid starts at a round spacing.
+const Box kEmptyView = [] {
+  Box b;
+  b.add({0.0, 0.0});
+  b.add({100.0, 100.0});
+  return b;
+}();
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Viewer::Viewer(ViewerConfig config) : renderer_(std::make_unique<Renderer>()) {
+  s_.config = std::move(config);
+  s_.show_panels = s_.config.panels;
+  s_.recent = RecentFiles(s_.config.recent_file);
+  s_.curve_tolerance = kDefaultCurveTolerance;
+  if (!s_.config.assets_dir.empty()) s_.samples = listShapeFiles(s_.config.assets_dir);
+  std::error_code ec;
+  s_.browse_dir = fs::current_path(ec).string();
+  s_.save_path = "drawing.json";
+  s_.screenshot_path = "matmesh.png";
+  pending_hidden_.insert(s_.config.hidden_layers.begin(), s_.config.hidden_layers.end());
+}
+
+void Viewer::post(Message::Level level, std::string text) { s_.message = {level, std::move(text)}; }
+
+void Viewer::setDocument(Document doc) {
+  doc.revision = next_doc_revision_++;
+  s_.doc = std::move(doc);
+  s_.hovered = s_.selected = canvas_hover_ = {};
+}
+
+bool Viewer::open(const std::string& path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    io::Loaded loaded = io::load(path);
+    Document d;
+    d.path = path;
+    d.name = fs::path(path).filename().string();
+    d.regions = std::move(loaded.regions);
+    d.warnings = std::move(loaded.warnings);
+    const size_t count = d.regions.size();
+    setMode(Mode::View);
+    setDocument(std::move(d));
+    s_.load_error.clear();
+    s_.recent.add(path);
+    const fs::path p(path);
+    const fs::path json = p.extension() == ".json" ? p.parent_path() / (p.stem().string() + "-edited.json")
+                                                   : p.parent_path() / (p.stem().string() + ".json");
+    s_.save_path = json.string();
+    s_.screenshot_path = p.stem().string() + ".png";
+    char text[160];
+    std::snprintf(text, sizeof text, "opened %zu region(s) in %.1f ms", count, msSince(t0));
+    post(s_.doc.warnings.empty() ? Message::Level::Info : Message::Level::Warning,
+         s_.doc.warnings.empty() ? text : std::string(text) + "; warning: " + s_.doc.warnings.front());
+    fitView();
+    return true;
+  } catch (const std::exception& e) {
+    // io::Error carries "FILE: what, where"; anything else (e.g. a filesystem error) is shown the same.
+    s_.load_error = e.what();
+    post(Message::Level::Error, e.what());
+    return false;
+  }
+}
+
+void Viewer::show(std::vector<Shape> regions, std::string name) {
+  Document d;
+  d.name = std::move(name);
+  d.regions = std::move(regions);
+  setDocument(std::move(d));
+  fitView();
+}
+
+bool Viewer::saveJson(const std::string& path) {
+  if (s_.doc.regions.empty()) {
+    post(Message::Level::Error, "nothing to save: there is no valid shape");
+    return false;
+  }
+  // Write beside the target and rename, so a failure never leaves a half-written file.
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (out) io::writeJson(out, s_.doc.regions);
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      post(Message::Level::Error, path + ": cannot write the file");
+      return false;
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    post(Message::Level::Error, path + ": cannot write the file");
+    return false;
+  }
+  s_.recent.add(path);
+  post(Message::Level::Info, "saved " + path);
+  return true;
+}
+
+void Viewer::startDrawing(bool from_current_shape) {
+  Draft d;
+  if (from_current_shape) {
+    std::vector<Shape> arcs;
+    for (const Shape& r : s_.doc.regions) arcs.push_back(approximateCurves(r, s_.curve_tolerance));
+    d = draftFromRegions(arcs);
+  }
+  s_.tool.reset(std::move(d));
+  setMode(Mode::Draw);
+  built_draft_ = 0;  // the document follows the new draft from the next frame
+  if (!from_current_shape) fitView();
+}
+
+void Viewer::setMode(Mode mode) {
+  if (mode == s_.mode) return;
+  s_.mode = mode;
+  s_.hovered = s_.selected = canvas_hover_ = {};
+  s_.hovered_handle = {};
+  // In draw mode the document is the draft's; leaving it keeps the last valid drawing on show. An
+  // old file's error no longer applies to what is on screen.
+  if (mode == Mode::Draw) {
+    built_draft_ = 0;
+    s_.load_error.clear();
+  }
+}
+
+double Viewer::gridSpacing() const {
+  return s_.grid_spacing > 0 ? s_.grid_spacing
+                             : autoGridSpacing(s_.camera.scale(), 24.0 * s_.config.ui_scale);
+}
+
+void Viewer::frame() {
+  frame_start_ = std::chrono::steady_clock::now();
+  const ImGuiIO& io = ImGui::GetIO();
+  const Vec2 fb{io.DisplaySize.x * io.DisplayFramebufferScale.x,
+                io.DisplaySize.y * io.DisplayFramebufferScale.y};
+  s_.camera.setViewport(fb);
+  s_.canvas = {{0.0, 0.0}, fb};
+  // Panels draw before the canvas is picked, so they see last frame's canvas hover; a row hovered in
+  // the inspector's list replaces it.
+  s_.hovered = canvas_hover_;
+  if (s_.show_panels) drawPanels();
+  canvasInput();
+  shortcuts();
+  updateScene();
+}
+
+void Viewer::drawPanels() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float top = menuBar(*this);
+  const float bottom = statusBar(*this);
+  const float width = 330.0f * s_.config.ui_scale / io.DisplayFramebufferScale.x;
+  ImGui::SetNextWindowPos({0.0f, top});
+  ImGui::SetNextWindowSize({width, io.DisplaySize.y - top - bottom});
+  constexpr ImGuiWindowFlags side = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove |
+                                    ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+  if (ImGui::Begin("##side", nullptr, side)) {
+    filePanel(*this);
+    layersPanel(*this);
+    inspectorPanel(*this);
+    drawPanel(*this);
+  }
+  ImGui::End();
+  const Vec2 fbs{io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y};
+  s_.canvas = {Vec2{width, top} * fbs, Vec2{io.DisplaySize.x, io.DisplaySize.y - bottom} * fbs};
+  messageBanner(*this);
+  if (s_.show_help) helpPanel(*this);
+}
+
+void Viewer::canvasInput() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool valid = ImGui::IsMousePosValid();
+  const Vec2 px =
+      valid ? Vec2{io.MousePos.x * io.DisplayFramebufferScale.x, io.MousePos.y * io.DisplayFramebufferScale.y}
+            : Vec2{-1.0};
+  const bool over = valid && !io.WantCaptureMouse;
+  Camera& cam = s_.camera;
+  const double radius = pickRadiusPx() / cam.scale();
+  const bool draw = s_.mode == Mode::Draw;
+
+  if (over && io.MouseWheel != 0.0f) cam.zoomAbout(px, std::pow(1.2, double(io.MouseWheel)));
+  const Vec2 world = cam.pixelToWorld(px);
+  s_.pointer = over || drag_button_ >= 0 ? std::optional<Vec2>(world) : std::nullopt;
+
+  if (drag_button_ < 0 && over) {
+    for (int b = 0; b < 3; ++b) {
+      if (!ImGui::IsMouseClicked(b)) continue;
+      drag_button_ = b;
+      dragged_ = false;
+      press_px_ = last_px_ = px;
+      if (draw && b == 0) s_.tool.press(world, radius);
+      break;
+    }
+  }
+  if (drag_button_ >= 0) {
+    if (distance(px, press_px_) > 3.0 * s_.config.ui_scale) dragged_ = true;
+    const bool pans = drag_button_ != 0 || !draw;
+    if (pans && dragged_ && valid) cam.panBy(px - last_px_);
+    if (draw && drag_button_ == 0 && valid) s_.tool.drag(cam.pixelToWorld(px));
+    if (valid) last_px_ = px;
+    if (!ImGui::IsMouseDown(drag_button_)) {
+      if (draw && drag_button_ == 0) s_.tool.release();
+      if (!draw && drag_button_ == 0 && !dragged_) {
+        const auto hit = s_.scene.pick(cam, px, pickRadiusPx());
+        s_.selected = hit ? hit->id : PickId{};
+      }
+      if (draw && drag_button_ == 1 && !dragged_) s_.tool.removeAt(world, radius);
+      drag_button_ = -1;
+    }
+  }
+  canvas_hover_ = {};
+  if (draw) {
+    s_.hovered_handle = s_.tool.active() ? s_.tool.active()
+                        : over           ? s_.tool.handleAt(world, radius)
+                                         : Handle{};
+  } else if (over && drag_button_ < 0) {
+    if (const auto hit = s_.scene.pick(cam, px, pickRadiusPx())) canvas_hover_ = hit->id;
+    s_.hovered = canvas_hover_;
+  }
+}
+
+void Viewer::shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard) return;  // typing into a text field
+  auto pressed = [](int k) { return ImGui::IsKeyPressed(k, false); };
+  const bool ctrl = io.KeyCtrl, draw = s_.mode == Mode::Draw;
+  if (ctrl) {
+    if (pressed('Z')) io.KeyShift ? s_.tool.redo() : s_.tool.undo();
+    if (pressed('Y')) s_.tool.redo();
+    if (pressed('S')) saveJson(s_.save_path);
+    if (pressed('O')) s_.show_panels = s_.focus_path_field = true;
+    if (pressed('N')) startDrawing(false);
+    if (pressed('Q')) s_.quit = true;
+    return;
+  }
+  if (pressed('F')) fitView();
+  if (pressed(key::kTab)) s_.show_panels = !s_.show_panels;
+  if (pressed(key::kF1) || pressed('H')) s_.show_help = !s_.show_help;
+  if (pressed('D')) setMode(draw ? Mode::View : Mode::Draw);
+  if (pressed('E')) startDrawing(true);
+  if (pressed('G')) s_.snap = !s_.snap;
+  if (pressed('P')) requestScreenshot(s_.screenshot_path);
+  if (pressed(key::kEqual)) s_.camera.zoomAbout(s_.canvas.center(), 1.25);
+  if (pressed(key::kMinus)) s_.camera.zoomAbout(s_.canvas.center(), 1.0 / 1.25);
+  if (draw) {
+    if (pressed(key::kEnter) || pressed(key::kKeypadEnter)) s_.tool.closeOpenLoop();
+    if (pressed(key::kEscape)) s_.tool.dropOpenLoop();
+    if ((pressed(key::kDelete) || pressed(key::kBackspace)) && s_.pointer)
+      s_.tool.removeAt(*s_.pointer, pickRadiusPx() / s_.camera.scale());
+  } else if (pressed(key::kEscape)) {
+    s_.selected = {};
+  }
+}
+
+void Viewer::fitNow() {
+  Box box;
+  for (const Shape& r : s_.doc.regions) box.add(r.boundingBox());
+  if (s_.mode == Mode::Draw)
+    for (const DraftLoop& l : s_.tool.draft().loops)
+      for (Vec2 p : l.points) box.add(p);
+  if (box.empty()) box = kEmptyView;
+  s_.camera.fit(box, s_.canvas, 24.0 * s_.config.ui_scale);
+}
+
+void Viewer::updateScene() {
+  Scene& sc = s_.scene;
+  const bool draw = s_.mode == Mode::Draw;
+  bool draft_changed = false;
+  if (draw) {
+    s_.tool.setSnap(s_.snap, gridSpacing());
+    if (s_.tool.revision() != built_draft_) {
+      s_.check = checkDraft(s_.tool.draft());
+      Document d;
+      d.name = "drawing";
+      d.regions = s_.check.regions;  // nothing while invalid: no fill under red edges
+      setDocument(std::move(d));
+      built_draft_ = s_.tool.revision();
+      draft_changed = true;
+    }
+  }
+  if (fit_pending_) {
+    fitNow();
+    fit_pending_ = false;
+  }
+  const double scale = s_.camera.scale();
+  const bool rescale = built_scale_ <= 0 || scale > 2.0 * built_scale_ || scale < 0.5 * built_scale_;
+  const double tolerance = 0.25 / scale;  // a quarter pixel
+  const bool shapes = rescale || s_.doc.revision != built_doc_;
+  if (shapes) {
+    buildShapeLayers(sc, s_.doc.regions, tolerance, s_.curve_tolerance);
+    built_doc_ = s_.doc.revision;
+    built_scale_ = scale;
+  }
+  if (shapes || s_.hovered != built_hover_) buildHighlight(sc, layer::kHover, s_.hovered);
+  if (shapes || s_.selected != built_selection_) buildHighlight(sc, layer::kSelection, s_.selected);
+  built_hover_ = s_.hovered;
+  built_selection_ = s_.selected;
+
+  if (draw) {
+    const std::optional<Vec2> pointer =
+        s_.pointer ? std::optional<Vec2>(s_.tool.snapped(*s_.pointer)) : std::nullopt;
+    if (draft_changed || shapes || built_mode_ != Mode::Draw || pointer != built_pointer_ ||
+        s_.hovered_handle != built_handle_)
+      buildDraftLayers(sc, s_.tool.draft(), s_.check, s_.hovered_handle, pointer, tolerance);
+    built_pointer_ = pointer;
+    built_handle_ = s_.hovered_handle;
+  } else if (built_mode_ == Mode::Draw) {
+    clearDraftLayers(sc);
+  }
+  built_mode_ = s_.mode;
+
+  const bool grid = s_.show_grid || (draw && s_.snap);
+  const double spacing = gridSpacing();
+  const Box view = s_.camera.visibleWorld();
+  if (grid != built_grid_shown_ ||
+      (grid && (!(view == built_grid_view_) || spacing != built_grid_spacing_))) {
+    buildGrid(sc, s_.camera, spacing, grid);
+    built_grid_shown_ = grid;
+    built_grid_view_ = view;
+    built_grid_spacing_ = spacing;
+  }
+
+  for (auto it = pending_hidden_.begin(); it != pending_hidden_.end();) {
+    if (Layer* l = sc.find(*it)) {
+      l->style.visible = false;
+      it = pending_hidden_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+std::string Viewer::render() {
+  renderer_->draw(s_.scene, s_.camera, palette::kBackground, s_.config.ui_scale);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  const double ms = msSince(frame_start_);
+  s_.frame_ms = s_.frame_ms == 0.0 ? ms : 0.9 * s_.frame_ms + 0.1 * ms;
+  if (!screenshot_request_) return "";
+  const std::string path = *screenshot_request_;
+  screenshot_request_.reset();
+  try {
+    const Vec2 fb = s_.camera.viewport();
+    writePng(readFramebuffer(int(fb.x), int(fb.y)), path);
+    post(Message::Level::Info, "wrote " + path);
+    return path;
+  } catch (const std::exception& e) {
+    post(Message::Level::Error, e.what());
+    return "";
+  }
+}
+
+}  // namespace matmesh::viewer

@@ -1,0 +1,57 @@
+// One off-screen picture of the viewer: the same Viewer frames as the window, driven without a window
+// system (ImGui's io filled by hand: display size, a fixed time step, no pointer). Used by
+// matmesh-viewer-headless and, in process, by the golden-image tests.
+#pragma once
+
+#include <matmesh/shape.hpp>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+#include "scene/camera.hpp"
+#include "scene/draft.hpp"
+#include "scene/scene.hpp"
+
+namespace matmesh::viewer {
+
+/// The pointer and keyboard during one frame, as the window's platform would report them.
+struct FrameInput {
+  Vec2 mouse{-1.0};  // pixels from the top left (ImGui floors them); negative: no pointer
+  bool buttons[3] = {false, false, false};  // left, right, middle held
+  float wheel = 0.0f;                       // notches, positive away from the user (zoom in)
+  std::vector<int> keys;                    // held keys (app/keys.hpp; letters as 'A'..'Z')
+  bool ctrl = false, shift = false;
+};
+
+struct ShotOptions {
+  std::string input;                       // shape file; "" shows `regions` instead
+  std::vector<Shape> regions;              // regions from code (tests)
+  int width = 1280, height = 800;          // pixels
+  int frames = 3;                          // rendered before the capture, >= 2 (TOOLCHAIN.md)
+  bool panels = true;                      // false: the canvas alone
+  std::vector<std::string> hidden_layers;  // layers hidden from the start
+  std::string assets_dir;                  // samples listed in the menus ("" none)
+  std::vector<FrameInput> script;          // input of frames 1, 2, … (frame 0 has none: the first
+                                           //   frame lays out the panels); two frames with the last
+                                           //   pointer and no buttons follow before the capture
+  bool draw_mode = false;                  // start in draw mode on a new drawing
+};
+
+struct Shot {
+  Image image;
+  Camera camera;                            // how world points map to the image's pixels
+  double first_frame_ms = 0.0;              // includes shader compilation
+  double steady_frame_ms = 0.0;             // mean of the later frames (frame, render, glFinish, read-back)
+  std::vector<std::string> unknown_layers;  // hidden_layers that named no layer
+  // What the frames left behind, for tests of gestures.
+  std::vector<Shape> regions;
+  PickId hovered, selected;
+  Draft draft;
+  DraftCheck check;
+};
+
+/// Renders `frames` frames and captures the last. Throws io::Error when the input does not load (its
+/// message is the reader's), std::runtime_error when OSMesa or a shader fails.
+Shot renderShot(const ShotOptions& options);
+
+}  // namespace matmesh::viewer

@@ -1,0 +1,107 @@
+// The Inspector section: a summary of the regions, the hovered (else the selected) boundary element
+// with its ids, kind, end points and, for arcs, centre, radius and sweep; and the list of every element,
+// where hovering a row highlights the element in the canvas (ImGui's Metrics window does the same).
+#include <imgui.h>
+
+#include <string>
+
+#include "app/viewer.hpp"
+#include "panels/panels.hpp"
+#include "scene/shape_layers.hpp"
+
+namespace matmesh::viewer {
+namespace {
+
+// The validator's words (validate.hpp): "outer loop", "hole 1" for holes[0], elements counted from 1,
+// so what the inspector says matches what an error message says.
+std::string loopName(int loop) { return loop == 0 ? "outer loop" : "hole " + std::to_string(loop); }
+
+void point(const char* label, Vec2 p) { ImGui::Text("%-8s (%.6g, %.6g)", label, p.x, p.y); }
+
+void describe(const Element& e, const PickId& id) {
+  ImGui::Text("region %d, %s, element %d", id.region + 1, loopName(id.loop).c_str(), id.element + 1);
+  ImGui::TextDisabled("indices: region %d, loop %d, element %d", id.region, id.loop, id.element);
+  switch (kindOf(e)) {
+    case ElementKind::Line:
+      ImGui::Text("kind     line");
+      break;
+    case ElementKind::Arc: {
+      const Arc& a = std::get<Arc>(e);
+      ImGui::Text("kind     arc, %s%s", a.ccw ? "counter-clockwise" : "clockwise",
+                  a.isFullCircle() ? ", full circle" : "");
+      point("centre", a.center);
+      ImGui::Text("radius   %.6g", a.radius);
+      ImGui::Text("sweep    %.4g deg", a.sweep() * 180.0 / kPi);
+      break;
+    }
+    case ElementKind::Curve: {
+      const Nurbs& c = std::get<Nurbs>(e);
+      bool rational = false;
+      for (double w : c.weights) rational = rational || w != 1.0;
+      ImGui::Text("kind     curve, %s degree %d, %zu control points, %zu span(s)",
+                  rational ? "rational" : "polynomial", c.degree, c.points.size(), c.spanBreaks().size() - 1);
+      break;
+    }
+  }
+  point("start", startPoint(e));
+  point("end", endPoint(e));
+  ImGui::Text("length   %.6g", length(e));
+}
+
+}  // namespace
+
+void inspectorPanel(Viewer& v) {
+  if (!ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ViewerState& s = v.state();
+  const auto& regions = s.doc.regions;
+  size_t holes = 0, elements = 0;
+  double area = 0.0;
+  for (const Shape& r : regions) {
+    holes += r.holes.size();
+    elements += r.outer.elements.size();
+    for (const Loop& h : r.holes) elements += h.elements.size();
+    area += r.area();
+  }
+  ImGui::TextWrapped("%zu region(s), %zu hole(s), %zu element(s), area %.6g", regions.size(), holes, elements,
+                     area);
+
+  const PickId shown = s.hovered ? s.hovered : s.selected;
+  ImGui::Separator();
+  if (const Element* e = findElement(regions, shown)) {
+    ImGui::TextDisabled("%s", s.hovered ? "under the pointer" : "selected (Esc clears)");
+    describe(*e, shown);
+  } else {
+    ImGui::TextDisabled("hover or click a boundary element");
+  }
+  ImGui::Separator();
+
+  if (regions.empty() || !ImGui::TreeNode("Elements")) return;
+  for (size_t r = 0; r < regions.size(); ++r) {
+    const Shape& shape = regions[r];
+    if (!ImGui::TreeNodeEx(("region " + std::to_string(r + 1)).c_str(),
+                           regions.size() == 1 ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+      continue;
+    for (int li = 0; li <= int(shape.holes.size()); ++li) {
+      const Loop& loop = li == 0 ? shape.outer : shape.holes[size_t(li - 1)];
+      const std::string label = loopName(li) + " (" + std::to_string(loop.elements.size()) + " elements)";
+      if (!ImGui::TreeNode(label.c_str())) continue;
+      // Only the visible rows: a glyph outline can have thousands of elements.
+      ImGuiListClipper clipper;
+      clipper.Begin(int(loop.elements.size()));
+      while (clipper.Step()) {
+        for (int ei = clipper.DisplayStart; ei < clipper.DisplayEnd; ++ei) {
+          const PickId id = PickId::boundaryElement(int(r), li, ei);
+          const std::string row =
+              "element " + std::to_string(ei + 1) + "  " + kindName(kindOf(loop.elements[size_t(ei)]));
+          if (ImGui::Selectable(row.c_str(), s.selected == id)) s.selected = id;
+          if (ImGui::IsItemHovered()) s.hovered = id;
+        }
+      }
+      ImGui::TreePop();
+    }
+    ImGui::TreePop();
+  }
+  ImGui::TreePop();
+}
+
+}  // namespace matmesh::viewer

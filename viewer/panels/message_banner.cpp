@@ -1,0 +1,36 @@
+// Messages over the canvas, where a person is looking: the reader's error when a file fails to load
+// (the previous shape stays), and in draw mode the validator's message while the drawing is invalid.
+#include <imgui.h>
+
+#include "app/viewer.hpp"
+#include "panels/panels.hpp"
+
+namespace matmesh::viewer {
+
+void messageBanner(Viewer& v) {
+  ViewerState& s = v.state();
+  const bool draw_problem = s.mode == Mode::Draw && !s.check.problem.empty();
+  if (s.load_error.empty() && !draw_problem) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float fbs = io.DisplayFramebufferScale.x;
+  const float x = float(s.canvas.min.x) / fbs + 12.0f, y = float(s.canvas.min.y) / fbs + 12.0f;
+  ImGui::SetNextWindowPos({x, y});
+  ImGui::SetNextWindowSizeConstraints({0, 0}, {float(s.canvas.size().x) / fbs - 24.0f, 400.0f});
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.35f, 0.08f, 0.08f, 0.92f));
+  constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                     ImGuiWindowFlags_NoMove;
+  if (ImGui::Begin("##banner", nullptr, flags)) {
+    if (!s.load_error.empty()) {
+      ImGui::TextUnformatted("Could not open the file:");
+      ImGui::TextWrapped("%s", s.load_error.c_str());
+      if (ImGui::SmallButton("Dismiss")) s.load_error.clear();
+    } else {
+      ImGui::TextWrapped("Invalid shape: %s", s.check.problem.c_str());
+    }
+  }
+  ImGui::End();
+  ImGui::PopStyleColor();
+}
+
+}  // namespace matmesh::viewer

@@ -1,0 +1,152 @@
+// Scene drawing (renderer.hpp).
+#include "render/renderer.hpp"
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+namespace matmesh::viewer {
+namespace {
+
+// Outline of markers: the canvas background, mostly opaque, so a marker separates from the lines it
+// sits on whatever their colour.
+constexpr Color kMarkerOutline = Color::rgb8(20, 20, 24, 220);
+
+void bindAttribute(GLuint vao, GLuint vbo, GLint components, GLuint divisor) {
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, components, GL_FLOAT, GL_FALSE, GLsizei(components * sizeof(float)), nullptr);
+  glVertexAttribDivisor(0, divisor);
+}
+
+void setColor(Program& p, const char* name, Color c) { glUniform4f(p.uniform(name), c.r, c.g, c.b, c.a); }
+
+}  // namespace
+
+Renderer::Renderer()
+    : line_("line.vert.glsl", "line.frag.glsl"),
+      marker_("marker.vert.glsl", "marker.frag.glsl"),
+      fill_("fill.vert.glsl", "fill.frag.glsl") {}
+
+Renderer::~Renderer() {
+  for (auto& [name, b] : buffers_) {
+    glDeleteVertexArrays(3, b.vao);
+    glDeleteBuffers(3, b.vbo);
+  }
+}
+
+void Renderer::upload(const Layer& layer, Buffers& b) {
+  if (!b.vao[0]) {
+    glGenVertexArrays(3, b.vao);
+    glGenBuffers(3, b.vbo);
+    bindAttribute(b.vao[0], b.vbo[0], 4, 1);
+    bindAttribute(b.vao[1], b.vbo[1], 2, 1);
+    bindAttribute(b.vao[2], b.vbo[2], 2, 0);
+  }
+  const Box bounds = layer.bounds();
+  b.origin = bounds.empty() ? Vec2{0.0} : 0.5 * (bounds.min + bounds.max);
+  auto local = [&](Vec2 p) { return glm::vec2(p - b.origin); };
+
+  std::vector<glm::vec4> segments;
+  for (const Polyline& pl : layer.lines) {
+    const size_t n = pl.points.size();
+    if (n == 1) segments.emplace_back(local(pl.points[0]), local(pl.points[0]));  // a dot
+    for (size_t i = 0; i + 1 < n; ++i) segments.emplace_back(local(pl.points[i]), local(pl.points[i + 1]));
+    if (pl.closed && n > 2) segments.emplace_back(local(pl.points[n - 1]), local(pl.points[0]));
+  }
+  std::vector<glm::vec2> markers;
+  for (const Marker& m : layer.markers) markers.push_back(local(m.position));
+  std::vector<glm::vec2> fill;
+  b.ring_first.clear();
+  b.ring_count.clear();
+  for (const auto& ring : layer.fill_rings) {
+    if (ring.size() < 3) continue;
+    b.ring_first.push_back(GLint(fill.size()));
+    b.ring_count.push_back(GLsizei(ring.size()));
+    for (Vec2 p : ring) fill.push_back(local(p));
+  }
+  b.cover_first = GLint(fill.size());
+  if (!b.ring_first.empty()) {
+    for (Vec2 p :
+         {bounds.min, Vec2{bounds.max.x, bounds.min.y}, bounds.max, Vec2{bounds.min.x, bounds.max.y}})
+      fill.push_back(local(p));
+  }
+  auto send = [](GLuint vbo, const auto& data) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(data[0])), data.data(), GL_STATIC_DRAW);
+  };
+  send(b.vbo[0], segments);
+  send(b.vbo[1], markers);
+  send(b.vbo[2], fill);
+  b.segments = GLsizei(segments.size());
+  b.markers = GLsizei(markers.size());
+  b.revision = layer.revision;
+}
+
+void Renderer::setView(Program& p, const Buffers& b, const Camera& camera) {
+  p.use();
+  const Vec2 offset = b.origin - camera.center();
+  glUniform2f(p.uniform("u_offset"), float(offset.x), float(offset.y));
+  glUniform1f(p.uniform("u_scale"), float(camera.scale()));
+  glUniform2f(p.uniform("u_viewport"), float(camera.viewport().x), float(camera.viewport().y));
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, Color background, float pixel_ratio) {
+  const Vec2 vp = camera.viewport();
+  glViewport(0, 0, GLsizei(vp.x), GLsizei(vp.y));
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glStencilMask(0xFF);
+  glClearColor(background.r, background.g, background.b, 1.0f);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  // Alpha stays 1 over the opaque background: the read-back image is the picture on screen.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  for (const Layer& layer : scene.layers()) {
+    if (!layer.style.visible || layer.empty()) continue;
+    Buffers& b = buffers_[layer.name];
+    if (b.revision != layer.revision) upload(layer, b);
+    const LayerStyle& s = layer.style;
+
+    if (!b.ring_first.empty()) {
+      setView(fill_, b, camera);
+      glBindVertexArray(b.vao[2]);
+      glEnable(GL_STENCIL_TEST);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glStencilFunc(GL_ALWAYS, 0, 0xFF);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+      glMultiDrawArrays(GL_TRIANGLE_FAN, b.ring_first.data(), b.ring_count.data(),
+                        GLsizei(b.ring_first.size()));
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glStencilFunc(GL_NOTEQUAL, 0, 0xFF);
+      glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);  // leaves the stencil clear for the next layer
+      setColor(fill_, "u_color", s.color);
+      glDrawArrays(GL_TRIANGLE_FAN, b.cover_first, 4);
+      glDisable(GL_STENCIL_TEST);
+    }
+    if (b.segments > 0) {
+      setView(line_, b, camera);
+      glUniform1f(line_.uniform("u_half_width"), 0.5f * s.line_width_px * pixel_ratio);
+      setColor(line_, "u_color", s.color);
+      glBindVertexArray(b.vao[0]);
+      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, b.segments);
+    }
+    if (b.markers > 0) {
+      setView(marker_, b, camera);
+      glUniform1f(marker_.uniform("u_radius"), 0.5f * s.marker_size_px * pixel_ratio);
+      glUniform1i(marker_.uniform("u_shape"), int(s.marker));
+      setColor(marker_, "u_color", s.color);
+      setColor(marker_, "u_outline", kMarkerOutline);
+      glBindVertexArray(b.vao[1]);
+      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, b.markers);
+    }
+  }
+  glBindVertexArray(0);
+}
+
+}  // namespace matmesh::viewer

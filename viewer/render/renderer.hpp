@@ -1,0 +1,51 @@
+// The OpenGL 3.3 core renderer of a Scene: layers bottom first, each as its fill (stencil even-odd),
+// then its lines (instanced capsule quads, anti-aliased in the fragment shader), then its markers.
+// Geometry is uploaded once per layer revision, relative to the layer's own origin so float keeps the
+// precision of far-from-zero coordinates; colour, width and visibility are uniforms, so changing them
+// costs nothing. Needs a current GL 3.3 core context for its whole life.
+#pragma once
+
+#include <string>
+#include <unordered_map>
+
+#include "render/gl.hpp"
+#include "render/program.hpp"
+#include "scene/scene.hpp"
+
+namespace matmesh::viewer {
+
+class Renderer {
+ public:
+  /// Compiles the shaders; throws std::runtime_error with the driver's log if one fails.
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Clears the bound framebuffer (colour and stencil) to `background` and draws the visible layers
+  /// of `scene` through `camera`, whose viewport is the framebuffer size in pixels. `pixel_ratio`
+  /// (default 1) multiplies the layers' widths and marker sizes, which are in logical pixels.
+  void draw(const Scene& scene, const Camera& camera, Color background, float pixel_ratio = 1.0f);
+
+ private:
+  struct Buffers {
+    std::uint64_t revision = 0;
+    Vec2 origin{0.0};
+    GLuint vao[3] = {0, 0, 0};  // lines, markers, fill
+    GLuint vbo[3] = {0, 0, 0};
+    GLsizei segments = 0;
+    GLsizei markers = 0;
+    std::vector<GLint> ring_first;
+    std::vector<GLsizei> ring_count;
+    GLint cover_first = 0;  // four vertices of the layer's bounds after the rings
+  };
+  void upload(const Layer& layer, Buffers& b);
+  void setView(Program& p, const Buffers& b, const Camera& camera);
+
+  Program line_;
+  Program marker_;
+  Program fill_;
+  std::unordered_map<std::string, Buffers> buffers_;
+};
+
+}  // namespace matmesh::viewer

@@ -1,0 +1,119 @@
+// The GL-free model of what the viewer draws: named layers of polylines, markers and filled rings in
+// world coordinates, with a style each, and picking against them. Stage builders (shape_layers.hpp,
+// draft_layers.hpp; the offset, medial axis and region builders when those stages exist) fill layers
+// from core results; the renderer only turns layers into pixels, so everything the picture shows can be
+// checked here without a GL context.
+//
+// Dirty flags (earcut's visualiser): every geometry change gives a layer a new `revision`, which the
+// renderer compares with what it uploaded; style changes (colour, width, visibility) are uniforms and
+// never re-upload or rebuild anything.
+#pragma once
+
+#include <cstdint>
+#include <list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/camera.hpp"
+#include "scene/color.hpp"
+
+namespace matmesh::viewer {
+
+/// What a picked item stands for in the core's results. The medial axis stage adds kinds (MA branch,
+/// branch point, Voronoi region) with their own indices.
+struct PickId {
+  enum class Kind { None, BoundaryElement };
+  Kind kind = Kind::None;
+  int region = -1;   // index into the regions of the document
+  int loop = -1;     // 0 the outer loop, k > 0 holes[k - 1] (validate.hpp's numbering)
+  int element = -1;  // index into the loop's elements
+
+  static PickId boundaryElement(int region, int loop, int element) {
+    return {Kind::BoundaryElement, region, loop, element};
+  }
+  explicit operator bool() const { return kind != Kind::None; }
+  bool operator==(const PickId&) const = default;
+};
+
+struct Polyline {
+  std::vector<Vec2> points;
+  bool closed = false;  // joins the last point back to the first
+  PickId pick;
+};
+
+struct Marker {
+  Vec2 position{0.0};
+  PickId pick;
+};
+
+enum class MarkerShape { Circle, Ring, Square, Diamond, Cross };
+
+struct LayerStyle {
+  Color color;
+  float line_width_px = 2.0f;  // logical pixels (times the UI scale on HiDPI screens)
+  MarkerShape marker = MarkerShape::Circle;
+  float marker_size_px = 7.0f;  // diameter, logical pixels
+  bool visible = true;
+};
+
+/// Draw order of layers, bottom first: fills under boundaries under markers under overlays.
+enum class LayerZ : int {
+  Grid = 0,
+  Fill = 10,
+  Boundary = 20,
+  Approximation = 30,
+  Ends = 40,
+  Draft = 50,
+  Problem = 60,
+  Selection = 70,
+  Hover = 80
+};
+
+struct Layer {
+  std::string name;   // unique; the key that keeps a person's style across rebuilds
+  std::string group;  // heading in the layer panel ("Shape", "Draw", "Overlay")
+  LayerZ z = LayerZ::Boundary;
+  LayerStyle style;
+  bool pickable = false;  // its items answer `pick`
+  std::vector<Polyline> lines;
+  std::vector<Marker> markers;
+  std::vector<std::vector<Vec2>> fill_rings;  // filled together by the even-odd rule (holes subtract)
+  std::uint64_t revision = 0;
+
+  bool empty() const { return lines.empty() && markers.empty() && fill_rings.empty(); }
+  Box bounds() const;
+};
+
+/// The nearest pickable item to a pixel.
+struct Hit {
+  PickId id;
+  std::string layer;
+  double distance_px = 0.0;
+};
+
+class Scene {
+ public:
+  /// The layer called `name` with its geometry cleared and a new revision, created with `group`, `z`
+  /// and `defaults` the first time; an existing layer keeps its style. Fill it through the reference,
+  /// which stays valid for the scene's life (layers are never removed).
+  Layer& rebuild(const std::string& name, const std::string& group, LayerZ z, const LayerStyle& defaults);
+  /// Clears a layer's geometry if the layer exists (a stage that has nothing to show right now).
+  void clear(const std::string& name);
+
+  Layer* find(const std::string& name);
+  const Layer* find(const std::string& name) const;
+  /// In draw order (ascending z, then creation order).
+  const std::list<Layer>& layers() const { return layers_; }
+  std::list<Layer>& layers() { return layers_; }
+
+  /// The nearest item of a visible pickable layer within `radius_px` of `pixel`; on equal distance the
+  /// topmost layer wins. Brute force over segments: fine for the interactive sizes of shapes.
+  std::optional<Hit> pick(const Camera& camera, Vec2 pixel, double radius_px) const;
+
+ private:
+  std::list<Layer> layers_;  // a list: builders hold references to several layers while creating more
+  std::uint64_t next_revision_ = 1;
+};
+
+}  // namespace matmesh::viewer
