@@ -29,7 +29,7 @@ struct Box {
   Vec2 min{std::numeric_limits<double>::infinity()};
   Vec2 max{-std::numeric_limits<double>::infinity()};
 
-  bool empty() const { return min.x > max.x; }
+  bool empty() const { return min.x > max.x || min.y > max.y; }
   void add(Vec2 p) {
     min = {std::min(min.x, p.x), std::min(min.y, p.y)};
     max = {std::max(max.x, p.x), std::max(max.y, p.y)};
