@@ -245,32 +245,25 @@ Element transformed(const Element& e, double m00, double m01, double m10, double
 
 namespace matmesh {
 
-void setStartPoint(Element& e, Vec2 p) {
+namespace {
+
+void moveEnd(Element& e, Vec2 p, bool at_start) {
   if (auto* l = std::get_if<Line>(&e)) {
-    l->a = p;
+    (at_start ? l->a : l->b) = p;
   } else if (auto* a = std::get_if<Arc>(&e)) {
     const bool full = a->isFullCircle();
-    a->start = p;
-    if (full) a->end = p;
+    (at_start ? a->start : a->end) = p;
+    if (full) a->start = a->end = p;
   } else {
     auto& c = std::get<Nurbs>(e);
     if (!c.isClamped()) c = c.clamped();
-    c.points.front() = p;
+    (at_start ? c.points.front() : c.points.back()) = p;
   }
 }
 
-void setEndPoint(Element& e, Vec2 p) {
-  if (auto* l = std::get_if<Line>(&e)) {
-    l->b = p;
-  } else if (auto* a = std::get_if<Arc>(&e)) {
-    const bool full = a->isFullCircle();
-    a->end = p;
-    if (full) a->start = p;
-  } else {
-    auto& c = std::get<Nurbs>(e);
-    if (!c.isClamped()) c = c.clamped();
-    c.points.back() = p;
-  }
-}
+}  // namespace
+
+void setStartPoint(Element& e, Vec2 p) { moveEnd(e, p, true); }
+void setEndPoint(Element& e, Vec2 p) { moveEnd(e, p, false); }
 
 }  // namespace matmesh
