@@ -118,6 +118,13 @@ void pressKey(std::vector<FrameInput>& script, int key, bool ctrl, Vec2 mouse) {
   script.push_back(up);
 }
 
+/// A left click at px: pointer there, button down for one frame, up again.
+void clickAt(std::vector<FrameInput>& script, Vec2 px) {
+  script.push_back(pointerAt(px));
+  script.push_back(pointerAt(px, true));
+  script.push_back(pointerAt(px));
+}
+
 }  // namespace
 
 TEST_CASE("golden: plate, arcs and two holes (a circle and a slot)") {
@@ -209,11 +216,7 @@ TEST_CASE("draw mode: clicks and a drag through the frame code draw a square wit
   // The empty drawing fits 0..100 into the canvas; find where world points land with a first shot.
   const Camera cam = renderShot(o).camera;
   auto at = [&](double x, double y) { return cam.worldToPixel({x, y}); };
-  for (Vec2 p : {at(20, 20), at(80, 20), at(80, 80), at(20, 80), at(20, 20)}) {
-    o.script.push_back(pointerAt(p));
-    o.script.push_back(pointerAt(p, true));
-    o.script.push_back(pointerAt(p));
-  }
+  for (Vec2 p : {at(20, 20), at(80, 20), at(80, 80), at(20, 80), at(20, 20)}) clickAt(o.script, p);
   // Drag the bottom edge's bend handle 10 units down.
   o.script.push_back(pointerAt(at(50, 20)));
   for (int i = 0; i <= 4; ++i) o.script.push_back(pointerAt(at(50, 20 - 2.5 * i), true));
@@ -260,10 +263,7 @@ TEST_CASE("draw mode: a bow tie is drawn red with the validator's message") {
   o.draw_mode = true;
   const Camera cam = renderShot(o).camera;
   for (Vec2 w : {Vec2{20, 20}, Vec2{80, 80}, Vec2{80, 20}, Vec2{20, 80}, Vec2{20, 20}}) {
-    const Vec2 p = cam.worldToPixel(w);
-    o.script.push_back(pointerAt(p));
-    o.script.push_back(pointerAt(p, true));
-    o.script.push_back(pointerAt(p));
+    clickAt(o.script, cam.worldToPixel(w));
   }
   o.script.push_back(pointerAt({5, 5}));
   const Shot shot = renderShot(o);
