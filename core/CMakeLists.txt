@@ -18,7 +18,7 @@ file(GLOB MATMESH_SOURCES CONFIGURE_DEPENDS
 add_library(matmesh STATIC ${MATMESH_SOURCES})
 add_library(matmesh::matmesh ALIAS matmesh)
 target_include_directories(matmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(matmesh PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml PkgConfig::DIME)
+target_link_libraries(matmesh PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml PkgConfig::DIME)
 
 file(GLOB MATMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(matmesh-cli ${MATMESH_CLI_SOURCES})

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -129,7 +130,8 @@ TEST_CASE("cli: info on font glyphs and DXF drawings gives fontTools' and the ex
     e.file = std::string(MATMESH_TEST_DATA) + "/svg/" + e.file;
     cases.push_back(e);
   }
-  const auto dxf = nlohmann::json::parse(std::ifstream(std::string(MATMESH_TEST_DATA) + "/dxf/expected.json"));
+  const auto dxf =
+      nlohmann::json::parse(std::ifstream(std::string(MATMESH_TEST_DATA) + "/dxf/expected.json"));
   for (const auto& [name, v] : dxf.items())
     if (v.contains("area") && v.contains("regions"))
       cases.push_back({std::string(MATMESH_TEST_DATA) + "/dxf/" + name, v["regions"].get<size_t>(),
@@ -146,4 +148,97 @@ TEST_CASE("cli: info on font glyphs and DXF drawings gives fontTools' and the ex
     if (e.holes != kAnyHoles) CHECK(holes == e.holes);
     CHECK(j["area"].get<double>() == doctest::Approx(e.area).epsilon(1e-6));
   }
+}
+
+namespace {
+
+// A fresh directory for one test's output files.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() /
+             ("matmesh-cli-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  size_t files() const {
+    return std::distance(std::filesystem::directory_iterator(path), std::filesystem::directory_iterator());
+  }
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("cli: mat writes the rectangle's medial axis as JSON and as SVG") {
+  const TempDir dir("mat");
+  const std::string input = std::string(MATMESH_ASSETS) + "/rectangle.json";
+  const Run r = run("mat " + input + " -o " + (dir.path / "rect.json").string());
+  REQUIRE(r.code == 0);
+  CHECK(r.out.empty());
+  CHECK(r.err.empty());
+  const auto j = nlohmann::json::parse(slurp(dir.path / "rect.json"));
+  CHECK(j["file"] == input);
+  CHECK(j["threshold_angle"] == 170.0);
+  CHECK(j["elements"].size() == 4);
+  int corners = 0;
+  for (const auto& p : j["branch_points"]) corners += p["kind"] == "convex_vertex";
+  CHECK(corners == 4);
+  // The 4 x 2 rectangle: four corner bisectors and the middle branch from (1, 1) to (3, 1) at r = 1.
+  CHECK(j["branches"].size() == 5);
+  CHECK(j["regions"].size() == 4);
+
+  const Run s = run("mat " + input + " --threshold-angle 90 -o " + (dir.path / "rect.svg").string());
+  REQUIRE(s.code == 0);
+  const std::string svg = slurp(dir.path / "rect.svg");
+  CHECK(svg.rfind("<?xml", 0) == 0);
+  CHECK(svg.find("<svg") != std::string::npos);
+  CHECK(svg.find("</svg>") != std::string::npos);
+  CHECK(dir.files() == 2);
+}
+
+TEST_CASE("cli: mat on bad input gives exit code 1, one error line naming the file, and writes nothing") {
+  const TempDir dir("mat-bad");
+  const std::string out = (dir.path / "out.json").string();
+  int files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/bad")) {
+    const std::string path = f.path().string();
+    CAPTURE(path);
+    const Run r = run("mat '" + path + "' -o " + out);
+    CHECK(r.code == 1);
+    CHECK(countLines(r.err, "error: ") == 1);
+    CHECK(r.err.find("error: " + path + ": ") == 0);
+    CHECK(dir.files() == 0);
+    ++files;
+  }
+  CHECK(files >= 15);
+  const Run missing = run("mat /nonexistent/shape.json -o " + out);
+  CHECK(missing.code == 1);
+  CHECK(dir.files() == 0);
+}
+
+TEST_CASE("cli: mat with bad usage gives exit code 2 and writes nothing") {
+  const TempDir dir("mat-usage");
+  const std::string input = std::string(MATMESH_ASSETS) + "/rectangle.json";
+  CHECK(run("mat " + input).code == 2);  // no -o
+  CHECK(run("mat -o " + (dir.path / "x.json").string()).code == 2);  // no input
+  CHECK(run("mat " + input + " -o " + (dir.path / "x.png").string()).code == 2);
+  CHECK(run("mat " + input + " -o " + (dir.path / "x.json").string() + " --threshold-angle 200").code == 2);
+  CHECK(run("mat " + input + " -o " + (dir.path / "x.json").string() + " --curve-tolerance 0").code == 2);
+  CHECK(dir.files() == 0);
+  CHECK(run("mat --help").code == 0);
+}
+
+TEST_CASE("cli: mat of an unwritable output is an input error naming the output") {
+  const std::string input = std::string(MATMESH_ASSETS) + "/rectangle.json";
+  const Run r = run("mat " + input + " -o /nonexistent/dir/out.json");
+  CHECK(r.code == 1);
+  CHECK(countLines(r.err, "error: ") == 1);
+  CHECK(r.err.find("error: /nonexistent/dir/out.json: ") == 0);
 }

@@ -94,15 +94,19 @@ std::string compareWithBoost(const IPoly& poly) {
   std::ostringstream os;
   if (!m.error.empty()) return "engine error: " + m.error;
   for (const auto& p : checkMedialAxis(m)) os << "invariant: " << p << "\n";
-  // Our MA vertices: end points of MA branches other than initial branch points (interior points of a
-  // Voronoi edge); branches through initial points are joined.
+  // Our MA vertices: end points of MA branches other than the initial branch points that split a
+  // branch at the minimum of its radius function (interior points of a Voronoi edge, degree 2);
+  // branches through those are joined.
   std::set<std::pair<int, int>> our_edges;
   std::set<int> our_pts;
   for (int b = 0; b < static_cast<int>(m.branches.size()); ++b) {
     const MaBranch& br = m.branches[b];
-    if (br.voronoi_edge || m.branch_points[br.start].kind == BranchPoint::Kind::Initial) continue;
+    auto splits = [&](int p) {
+      return m.branch_points[p].kind == BranchPoint::Kind::Initial && m.branch_points[p].branches.size() == 2;
+    };
+    if (br.voronoi_edge || splits(br.start)) continue;
     int end = br.end, cur = b;
-    while (m.branch_points[end].kind == BranchPoint::Kind::Initial) {
+    while (splits(end)) {
       const auto& ip = m.branch_points[end];
       const int nb = ip.branches[0] == cur ? ip.branches[1] : ip.branches[0];
       cur = nb;
@@ -245,8 +249,45 @@ TEST_CASE("mat oracle: 1,000-vertex random star polygons agree with Boost.Polygo
   }
 }
 
-// Known failure, kept so that it flips when fixed: a branch point of seed 4 has an element 20 units
-// (1e-5 of the diagonal) farther than its radius, from a merge of two computed positions of a vertex.
-TEST_CASE("mat oracle: the 1,000-vertex random star of seed 4" * doctest::should_fail()) {
-  CHECK(compareWithBoost({spikyStar(4)}) == "");
+TEST_CASE("mat oracle: the 1,000-vertex random stars of seeds 4 to 8") {
+  for (unsigned seed = 4; seed <= 8; ++seed) {
+    const auto poly = spikyStar(seed);
+    REQUIRE_FALSE(hasErrors(validate(toShape({poly}))));
+    INFO("seed " << seed);
+    CHECK(compareWithBoost({poly}) == "");
+  }
+}
+
+// 1,000 seeded random polygons with holes: a star-shaped outer loop (radii 0.8..1 of 1e6) and up to
+// four star-shaped holes at distinct points of a 3 x 3 grid inside it (radii up to 0.15), snapped to
+// integers. Stars with few vertices have long edges and wide reflex angles, many give spiky walls.
+TEST_CASE("mat oracle: 1,000 random polygons with holes agree with Boost.Polygon") {
+  const unsigned seed = 2026;
+  std::mt19937 rng(seed);
+  int compared = 0, failed = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    std::uniform_int_distribution<int> n_outer(4, 40), n_hole(3, 12), n_holes(0, 4), cell(0, 8);
+    IPoly poly{snapped(test::randomStar(rng, n_outer(rng), {0, 0}, 0.8, 1.0), 1e6)};
+    std::vector<int> cells;
+    const int holes = n_holes(rng);
+    while (static_cast<int>(cells.size()) < holes) {
+      const int c = cell(rng);
+      if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+    }
+    for (int c : cells) {
+      const Vec2 centre{0.33 * (c % 3 - 1), 0.33 * (c / 3 - 1)};
+      auto hole = snapped(test::randomStar(rng, n_hole(rng), centre, 0.05, 0.15), 1e6);
+      std::reverse(hole.begin(), hole.end());
+      poly.push_back(hole);
+    }
+    if (hasErrors(validate(toShape(poly)))) continue;
+    ++compared;
+    const std::string diff = compareWithBoost(poly);
+    if (!diff.empty() && ++failed <= 5) {
+      INFO("seed " << seed << " trial " << trial);
+      CHECK(diff == "");
+    }
+  }
+  CHECK(failed == 0);
+  CHECK(compared > 600);
 }

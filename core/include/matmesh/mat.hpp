@@ -196,6 +196,20 @@ MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params = {});
 /// one Element half-edge per region), stages ascending. Returns the problems found ("" lines none).
 std::vector<std::string> checkMedialAxis(const MedialAxis& axis);
 
+/// One closed offset (grass-fire) contour at distance h (3.2): the points at distance h from the
+/// boundary, as exact lines and arcs (the offsets of lines are lines; of arcs and reflex vertices,
+/// arcs), oriented with the unburnt region (distance > h) on the left.
+struct OffsetContour {
+  Loop loop;
+  std::vector<int> elements;  // elements[i]: the MAT element whose offset loop.elements[i] is
+  bool operator==(const OffsetContour&) const = default;
+};
+
+/// The offset contours at distance h, 0 < h < the largest radius, cut from the Voronoi regions: in
+/// region i the contour is the offset of element i at distance h. Empty for h at or beyond the
+/// largest radius (everything burnt) and for an axis with an error.
+std::vector<OffsetContour> offsetContours(const MedialAxis& axis, double h);
+
 std::ostream& operator<<(std::ostream& os, const MatElement& e);
 std::ostream& operator<<(std::ostream& os, const MaCurve& c);
 std::ostream& operator<<(std::ostream& os, const BranchPoint& p);

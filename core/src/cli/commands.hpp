@@ -3,12 +3,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
+#include <string>
+
 namespace matmesh::cli {
 
 void addInfo(CLI::App& app);
+void addMat(CLI::App& app);
 
 /// Exit code of the subcommand that ran (0, or 1 after an input error was printed).
 int exitCode();
 void setExitCode(int code);
+
+/// Runs a subcommand on `input`: an input error becomes its one `error:` line and exit code 1, and so
+/// does any other exception (a bug, not bad input, but never a crash).
+void reportingErrors(const std::string& input, const std::function<void()>& run);
 
 }  // namespace matmesh::cli

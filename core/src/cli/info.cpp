@@ -12,8 +12,6 @@
 namespace matmesh::cli {
 namespace {
 
-int g_exit_code = 0;
-
 struct Counts {
   size_t line = 0, arc = 0, curve = 0;
   void add(const Loop& l) {
@@ -75,8 +73,6 @@ void runInfo(const std::string& input, bool as_json, double curve_tolerance) {
 
 }  // namespace
 
-int exitCode() { return g_exit_code; }
-void setExitCode(int code) { g_exit_code = code; }
 
 void addInfo(CLI::App& app) {
   auto* cmd = app.add_subcommand("info", "Describe the regions of a shape file and check that it is valid");
@@ -89,16 +85,7 @@ void addInfo(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->callback([=] {
-    try {
-      runInfo(*input, *as_json, *tol);
-    } catch (const io::Error& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      setExitCode(1);
-    } catch (const std::exception& e) {
-      // A bug, not bad input; still one line naming the file, never a crash.
-      std::cerr << "error: " << *input << ": internal error: " << e.what() << "\n";
-      setExitCode(1);
-    }
+    reportingErrors(*input, [&] { runInfo(*input, *as_json, *tol); });
   });
 }
 

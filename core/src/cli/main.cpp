@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"matmesh: medial-axis based planar mesh generation"};
   app.require_subcommand(1);
   matmesh::cli::addInfo(app);
+  matmesh::cli::addMat(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -13,13 +13,6 @@
 namespace matmesh::mat {
 namespace {
 
-Vec2 unitTangent(const MatElement& e, bool at_end) {
-  if (e.kind == MatElement::Kind::Line) return (e.end - e.start) / distance(e.start, e.end);
-  const Vec2 r = (at_end ? e.end : e.start) - e.center;
-  const Vec2 t = e.ccw ? perpLeft(r) : -perpLeft(r);
-  return t / norm(t);
-}
-
 // Material angle at the joint where element p ends and q starts (π: flat; below π: convex).
 double materialAngle(const MatElement& p, const MatElement& q) {
   const Vec2 a = unitTangent(p, true), b = unitTangent(q, false);
@@ -75,7 +68,7 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
     std::sort(p.elements.begin(), p.elements.end());
     if (n.boundary) {
       const int q = n.elements.front(), e = n.elements.back();
-      const bool convex = n.elements.size() == 2 && materialAngle(el[e], el[q]) < kPi - 1e-12;
+      const bool convex = n.elements.size() == 2 && materialAngle(el[e], el[q]) < kPi - kFlatAngle;
       convex_ok[i] = convex && materialAngle(el[e], el[q]) <= ta + 1e-12;
       p.kind = convex_ok[i] ? BranchPoint::Kind::ConvexVertex : BranchPoint::Kind::BoundaryVertex;
     }
@@ -125,17 +118,20 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
     m.branch_points[m.branches[b].end].branches.push_back(b);
   }
 
-  // Kinds of the interior nodes from the radius function on their branches: all going down from the
-  // point is a local maximum (final), all going up a local minimum (initial), else intermediate.
+  // Kinds of the interior nodes from the radius function on their MA branches (the Voronoi edges at
+  // reflex and flat vertices only carry a front's joint through): all going down from the point is a
+  // local maximum (final), all going up a local minimum (initial), else intermediate. r is quadratic
+  // in the parameter at an extremum, so the probe goes a ten-thousandth into the branch.
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     if (d.nodes[i].boundary) continue;
     auto& p = m.branch_points[i];
     int up = 0, down = 0;
     for (int bi : p.branches) {
       const MaBranch& b = m.branches[bi];
-      const double s = b.start == static_cast<int>(i) ? 1e-6 : 1 - 1e-6;
+      if (b.voronoi_edge) continue;
+      const double s = b.start == static_cast<int>(i) ? 1e-4 : 1 - 1e-4;
       const double dr = b.radiusAt(s) - p.h;
-      const double eps = 1e-9 * std::max(p.h, tol);
+      const double eps = 1e-13 * std::max(p.h, tol);
       up += dr > eps;
       down += dr < -eps;
     }

@@ -6,7 +6,25 @@
 
 #include "sites.hpp"
 
+#include <cmath>
+#include <vector>
+
 namespace matmesh::mat {
+
+/// Joints turning by less than this (radians) are flat (G1, as between the arcs of a biarc): no reflex
+/// vertex element, and the Voronoi edge there is the common normal.
+constexpr double kFlatAngle = 1e-9;
+
+/// The turn from tangent t0 to tangent t1, in (-π, π]: positive to the left (convex with the material
+/// on the left), negative to the right (reflex).
+inline double turn(Vec2 t0, Vec2 t1) { return std::atan2(cross(t0, t1), dot(t0, t1)); }
+
+/// Unit tangent of a MAT element (line or arc) at its start or end.
+Vec2 unitTangent(const MatElement& e, bool at_end);
+
+/// Whether elements a and b are neighbours on their loop meeting at a flat joint; `at` gets the joint
+/// (of two, as for two half circles, the one nearer `near`).
+bool flatJoint(const std::vector<MatElement>& el, int a, int b, Vec2 near, Vec2* at);
 
 struct DiagramNode {
   Vec2 x;

@@ -3,6 +3,8 @@
 // printing, and the invariant checker.
 #include <matmesh/mat.hpp>
 
+#include "diagram.hpp"
+
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -14,10 +16,34 @@ namespace {
 // Unit tangent of a line or arc at its start (at_end false) or end, in the element's direction.
 Vec2 tangent(const Element& e, bool at_end) { return tangentAt(e, at_end ? 1.0 : 0.0); }
 
-// Angles are compared as turns: sin and cos of the turn from the incoming to the outgoing tangent.
-constexpr double kFlatTurn = 1e-12;
 
 }  // namespace
+
+namespace mat {
+
+Vec2 unitTangent(const MatElement& e, bool at_end) {
+  if (e.kind == MatElement::Kind::Line) return (e.end - e.start) / distance(e.start, e.end);
+  const Vec2 r = (at_end ? e.end : e.start) - e.center;
+  const Vec2 t = e.ccw ? perpLeft(r) : -perpLeft(r);
+  return t / norm(t);
+}
+
+bool flatJoint(const std::vector<MatElement>& el, int a, int b, Vec2 near, Vec2* at) {
+  bool found = false;
+  for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, a}}) {
+    if (el[p].next != q || el[p].kind == MatElement::Kind::ReflexVertex ||
+        el[q].kind == MatElement::Kind::ReflexVertex ||
+        std::abs(turn(unitTangent(el[p], true), unitTangent(el[q], false))) > kFlatAngle) {
+      continue;
+    }
+    // Two half circles meet at two joints: the one nearer `near`.
+    if (at && (!found || distance(el[p].end, near) < distance(*at, near))) *at = el[p].end;
+    found = true;
+  }
+  return found;
+}
+
+}  // namespace mat
 
 double distanceTo(const MatElement& e, Vec2 p) { return distance(p, closestPoint(e, p)); }
 
@@ -61,13 +87,20 @@ std::vector<MatElement> matElements(const Shape& shape) {
         m.center = a->center;
         m.radius = a->radius;
         m.ccw = a->ccw;
+        if (m.start == m.end) {
+          // A full circle: two half circles meeting at flat joints, so that every region has vertices.
+          m.end = 2.0 * a->center - m.start;
+          MatElement other = m;
+          std::swap(other.start, other.end);
+          out.push_back(m);
+          out.push_back(other);
+          continue;
+        }
       }
       out.push_back(m);
       // The joint at the element's end: with the material on the left, a right turn is reflex.
       const Element& next = loop.elements[(i + 1) % n];
-      if (n == 1 && std::holds_alternative<Arc>(e)) break;  // a full circle has no joint
-      const Vec2 t0 = tangent(e, true), t1 = tangent(next, false);
-      if (cross(t0, t1) < -kFlatTurn || (std::abs(cross(t0, t1)) <= kFlatTurn && dot(t0, t1) < 0)) {
+      if (mat::turn(tangent(e, true), tangent(next, false)) < -mat::kFlatAngle) {
         MatElement v;
         v.kind = MatElement::Kind::ReflexVertex;
         v.loop = l;

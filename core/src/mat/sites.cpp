@@ -199,7 +199,10 @@ double residual(const Site* s[3], Vec2 x, double r) {
 void polish(const Site* s[3], Vec2& x0, double& r0) {
   Vec2 x = x0;
   double r = r0;
-  for (int it = 0; it < 2; ++it) {
+  double best = residual(s, x0, r0);
+  // The closed forms can be off by percents where the quadric cuts the line of the two planes at a
+  // shallow angle; Newton converges from there in a few steps.
+  for (int it = 0; it < 8 && best > 0; ++it) {
     double J[3][3], f[3];
     for (int i = 0; i < 3; ++i) {
       Vec2 g = s[i]->n;
@@ -229,9 +232,10 @@ void polish(const Site* s[3], Vec2& x0, double& r0) {
     }
     x -= Vec2{d[0], d[1]};
     r -= d[2];
-  }
-  // Keep the step only where it helped (near a tangency Newton may wander off).
-  if (isFinite(x) && residual(s, x, r) < residual(s, x0, r0)) {
+    // Keep a step only where it helped (near a tangency Newton may wander off).
+    const double res = residual(s, x, r);
+    if (!isFinite(x) || !(res < best)) break;
+    best = res;
     x0 = x;
     r0 = r;
   }

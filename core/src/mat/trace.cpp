@@ -65,7 +65,6 @@ struct Tracer {
   double diag = 1.0, tol = 1e-9;  // tol: absolute, equality of distances and positions
   double mean_length = 0.0;       // of the elements: the first piece of a branch searched for its end
   BoxGrid index;
-  Box all_;  // the elements' bounds
   std::vector<int> tested;  // tested[g] == the number of the trace that last solved for element g
   int trace_count = 0;
   std::vector<Node> nodes;
@@ -95,7 +94,6 @@ struct Tracer {
     }
     mean_length /= std::max<size_t>(el.size(), 1);
     index.finish();
-    all_ = bounds(el);
   }
 
   static Box bounds(const std::vector<MatElement>& elements) {
@@ -111,6 +109,11 @@ struct Tracer {
   // One length decides everything: two points closer than this are one branch point, and an element
   // this close to a point's radius is at the point.
   double near() const { return 8 * tol; }
+  // An element joins a branch point beyond the three it was computed from only this close to its
+  // radius: far below near(), as nearly co-circular elements are common (a vertex 1e-5 of the diagonal
+  // away from another can have a fourth element within 1e-9 of its radius) and distinct vertices must
+  // stay distinct; genuinely coincident ones (symmetric shapes) agree to rounding.
+  double extra() const { return 1e-3 * near(); }
   // Two computed positions of one Voronoi vertex of radius r sharing three or more elements (three
   // lines have one equidistant point on their material sides) may lie this far apart where the vertex
   // is ill-conditioned (nearly parallel bisectors, a nearly flat reflex vertex, a near-regular
@@ -120,7 +123,7 @@ struct Tracer {
 
   long long key(long long i, long long j) const { return i * 73856093LL ^ j * 19349663LL; }
 
-  int findNode(Vec2 x) const {
+  int findNode(Vec2 x, int except) const {
     const long long i = static_cast<long long>(std::floor(x.x / cell));
     const long long j = static_cast<long long>(std::floor(x.y / cell));
     for (long long di = -1; di <= 1; ++di) {
@@ -128,7 +131,7 @@ struct Tracer {
         const auto it = grid.find(key(i + di, j + dj));
         if (it == grid.end()) continue;
         for (int n : it->second) {
-          if (distance(nodes[n].x, x) <= near()) return n;
+          if (n != except && distance(nodes[n].x, x) <= near()) return n;
         }
       }
     }
@@ -155,7 +158,7 @@ struct Tracer {
 
   // An interior node within reach(r) of x at radius r sharing at least three of the elements `around`:
   // the same vertex computed from another triple.
-  int sameVertex(Vec2 x, double r, const std::vector<int>& around) const {
+  int sameVertex(Vec2 x, double r, const std::vector<int>& around, int except) const {
     if (around.size() < 3) return -1;
     int pivot = around[0];
     for (int e : around) {
@@ -164,7 +167,7 @@ struct Tracer {
     int best = -1;
     for (int id : nodes_of[pivot]) {
       const Node& m = nodes[id];
-      if (m.boundary || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) continue;
+      if (id == except || m.boundary || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) continue;
       int common = 0;
       for (int e : around) common += std::find(m.order.begin(), m.order.end(), e) != m.order.end();
       if (common >= 3 && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
@@ -216,20 +219,42 @@ struct Tracer {
   // is the vertex (a reflex vertex of its own, or the neighbour across a convex one). Comparing
   // distances alone would admit the neighbour of a nearly flat reflex vertex at the vertex's branch
   // points, r (1 - cos θ) being below any tolerance for a small turn θ.
-  bool atDistance(int e, Vec2 x, double r) const {
+  // `foot_slack` is how far beyond the element's end its foot may be: near() for an intruder found as
+  // an equidistant point of g itself; far less for the other elements gathered at a branch point,
+  // which would otherwise join a nearby vertex reached along a branch nearly parallel to their normal.
+  bool atDistance(int e, Vec2 x, double r, double slack, double foot_slack) const {
     const Vec2 q = closestPoint(el[e], x);
-    if (std::abs(distance(q, x) - r) > near()) return false;
+    if (std::abs(distance(q, x) - r) > slack) return false;
     if (el[e].kind == MatElement::Kind::ReflexVertex) return true;
     const Site& s = sites[e];
     const Vec2 foot = s.kind == Site::Kind::Line
                           ? x - s.n * s.dist(x)
                           : s.p + s.radius * (x - s.p) / std::max(distance(x, s.p), 1e-300);
-    return distance(foot, q) <= near();
+    return distance(foot, q) <= foot_slack;
   }
 
   Foot footOf(int e, Vec2 x) const {
     const Vec2 q = closestPoint(el[e], x);
     return {e, std::atan2(q.y - x.y, q.x - x.x), q};
+  }
+
+  // Whether x lies within near() of the locus where element e is as far as each of `others`: the
+  // difference of their distances over the difference of their gradients (the unit vectors from their
+  // nearest points). Two elements meeting at a nearly flat joint differ in distance by almost nothing
+  // far off their bisector; elements of a genuinely degenerate vertex come from other directions.
+  bool onLocus(int e, Vec2 x, std::initializer_list<int> others) const {
+    const Vec2 qe = closestPoint(el[e], x);
+    const double de = distance(qe, x);
+    if (de == 0) return true;
+    for (int f : others) {
+      if (f < 0) continue;
+      const Vec2 qf = closestPoint(el[f], x);
+      const double df = distance(qf, x);
+      if (df == 0) continue;
+      const double gap = norm((x - qe) / de - (x - qf) / df);
+      if (std::abs(de - df) > near() * gap) return false;
+    }
+    return true;
   }
 
   std::vector<int> aroundPoint(Vec2 x, double r, int a, int b, int c) const {
@@ -239,7 +264,9 @@ struct Tracer {
     disc.add(x - Vec2{r + slack});
     disc.add(x + Vec2{r + slack});
     index.query(disc, [&](int e) {
-      if (e == a || e == b || e == c || atDistance(e, x, r)) feet.push_back(footOf(e, x));
+      if (e == a || e == b || e == c || (atDistance(e, x, r, extra(), extra()) && onLocus(e, x, {a, b, c}))) {
+        feet.push_back(footOf(e, x));
+      }
       return true;
     });
     for (int e : {a, b, c}) {
@@ -267,9 +294,17 @@ struct Tracer {
       std::vector<int> run;
       for (size_t k = i; k < j; ++k) run.push_back(feet[k].e);
       if (run.size() > 1) {
-        int head = run[0];
+        // The chain starts at the element whose predecessor is not in the run; where the run is a
+        // whole loop (two half circles) at the one ending at the shared point.
+        int head = -1;
         for (int e : run) {
           if (std::find(run.begin(), run.end(), el[e].prev) == run.end()) head = e;
+        }
+        if (head < 0) {
+          head = run[0];
+          for (int e : run) {
+            if (distance(el[e].end, feet[i].q) < distance(el[head].end, feet[i].q)) head = e;
+          }
         }
         std::vector<int> chain{head};
         while (chain.size() < run.size()) {
@@ -314,41 +349,53 @@ struct Tracer {
     return std::min(step(b, t0, c.axis + phi, dir), step(b, t0, c.axis - phi, dir));
   }
 
-  // A box holding the discs of radius r(t) about the curve points from t0 to t1: an element ending the
-  // branch there touches one of them. The whole shape where the piece is unbounded.
-  Box sweptDiscs(const mat::Bisector& b, double t0, double t1) const {
-    const MaCurve& c = b.curve;
-    Box box;
-    double rmax = std::max(b.r(c, t0), b.r(c, t1));
-    if (c.kind == MaCurve::Kind::Line) {
-      box.add(c.at(t0));
-      box.add(c.at(t1));
-      if (b.r.of == RadiusFunction::Of::Hypot && (t0 < 0) != (t1 < 0)) rmax = std::max(rmax, b.r(c, 0.0));
-    } else {
-      // ρ is monotone between the angles axis + kπ; the piece lies in the annular sector of angles
-      // [lo, hi] and radii [ρ_lo, ρ_hi], whose box is reached at those radii, at the ends and at the
-      // axis directions inside.
-      const double lo = std::min(t0, t1), hi = std::max(t0, t1);
-      double rho_lo = std::min(c.rho(t0), c.rho(t1)), rho_hi = std::max(c.rho(t0), c.rho(t1));
-      for (double k = std::ceil((lo - c.axis) / kPi); c.axis + k * kPi < hi; ++k) {
-        const double rho = c.rho(c.axis + k * kPi);
-        rho_lo = std::min(rho_lo, rho);
-        rho_hi = std::max(rho_hi, rho);
-      }
-      if (!(rho_lo >= 0) || !std::isfinite(rho_hi)) return all_;
-      std::vector<double> angles{t0, t1};
-      for (double k = std::ceil(lo / (kPi / 2)); k * (kPi / 2) < hi; ++k) angles.push_back(k * (kPi / 2));
-      for (double a : angles) {
-        box.add(c.origin + rho_lo * Vec2{std::cos(a), std::sin(a)});
-        box.add(c.origin + rho_hi * Vec2{std::cos(a), std::sin(a)});
-      }
-      rmax = std::max(b.r.constant + b.r.slope * rho_lo, b.r.constant + b.r.slope * rho_hi);
+  // An upper bound of the length of the curve from t0 to t1: |t1 - t0| on a line; on a conic, where ρ
+  // is monotone (between the angles axis + kπ), the radial plus the angular travel, |Δρ| + max ρ |Δθ|.
+  static double lengthBound(const MaCurve& c, double t0, double t1) {
+    if (c.kind == MaCurve::Kind::Line) return std::abs(t1 - t0);
+    const double lo = std::min(t0, t1), hi = std::max(t0, t1);
+    double total = 0.0, a = lo;
+    auto add = [&](double b) {
+      const double ra = c.rho(a), rb = c.rho(b);
+      total += std::abs(rb - ra) + std::max(ra, rb) * (b - a);
+      a = b;
+    };
+    if (c.den1 != 0) {
+      for (double k = std::floor((lo - c.axis) / kPi) + 1; c.axis + k * kPi < hi; ++k) add(c.axis + k * kPi);
     }
-    if (!std::isfinite(rmax)) return all_;
-    const double grow = std::max(rmax, 0.0) + near();
-    box.min -= Vec2{grow};
-    box.max += Vec2{grow};
-    return box;
+    add(hi);
+    return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
+  }
+
+  // The bisector carrying the branch between elements right and left. At a flat joint it is the
+  // common normal there (r = the distance to the joint); from a convex vertex of two lines the angle
+  // bisector through the vertex itself, its direction from the sum of the normals, which stays exact
+  // where the lines are nearly parallel and their computed intersection would be far off.
+  mat::Bisector branchBisector(int right, int left, const Vec2* joint, const Vec2* vertex) const {
+    if (joint) {
+      const int first = el[right].end == *joint ? right : left;
+      mat::Bisector b;
+      b.curve.kind = MaCurve::Kind::Line;
+      b.curve.origin = *joint;
+      b.curve.direction = perpLeft(mat::unitTangent(el[first], true));
+      b.r = {RadiusFunction::Of::T, 0.0, 1.0, 0.0};
+      b.ok = true;
+      return b;
+    }
+    const Site &a = sites[right], &c = sites[left];
+    if (vertex && a.kind == Site::Kind::Line && c.kind == Site::Kind::Line) {
+      const Vec2 sum = a.n + c.n, diff = perpLeft(a.n - c.n);
+      Vec2 d = norm(sum) >= norm(diff) ? sum / norm(sum) : diff / norm(diff);
+      if (dot(a.n, d) < 0) d = -d;
+      mat::Bisector b;
+      b.curve.kind = MaCurve::Kind::Line;
+      b.curve.origin = *vertex;
+      b.curve.direction = d;
+      b.r = {RadiusFunction::Of::T, 0.0, dot(a.n, d), 0.0};
+      b.ok = true;
+      return b;
+    }
+    return mat::bisector(a, c, tol);
   }
 
   bool equidistantFrom(int e, Vec2 x, double r, double slack) const {
@@ -365,7 +412,9 @@ struct Tracer {
     e.from = from;
     e.left = left;
     e.right = right;
-    e.bis = mat::bisector(sites[right], sites[left], tol);
+    Vec2 joint;
+    const bool flat = mat::flatJoint(el, right, left, x0, &joint);
+    e.bis = branchBisector(right, left, flat ? &joint : nullptr, n.boundary ? &x0 : nullptr);
     if (!e.bis.ok) {
       return fail("no bisector of elements " + std::to_string(right) + " and " + std::to_string(left), x0);
     }
@@ -397,7 +446,10 @@ struct Tracer {
     Vec2 bx;
     double br = 0;
     int bg = -1;
-    auto consider = [&](Vec2 x, double r, int g) {
+    // `itself`: the point is equidistant from g's own line or circle, which counts only where its
+    // foot lies on the element (elsewhere the element's nearest point is an end point, found by the
+    // end point's own solutions when it is not a reflex vertex element).
+    auto consider = [&](Vec2 x, double r, int g, bool itself) {
       if (!(r >= -slack)) return;
       const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
       if (!(s > 0) || s > s_max || distance(x, x0) <= near() || s >= best) return;
@@ -406,65 +458,90 @@ struct Tracer {
       const bool own = std::find(at_start.begin(), at_start.end(), g) != at_start.end();
       if (own && distance(x, x0) <= reach(nodes[from].r)) return;
       if (!equidistantFrom(right, x, r, slack) || !equidistantFrom(left, x, r, slack)) return;
-      if (g >= 0 && !equidistantFrom(g, x, r, slack)) return;
+      if (g >= 0 && !(itself ? atDistance(g, x, r, near(), near()) : equidistantFrom(g, x, r, slack))) return;
       best = s;
       bx = x;
       br = r;
       bg = g;
     };
     std::array<mat::Equidistant, 4> sol;
+    // Along the normal of a line at a reflex vertex, the vertex's other line is as near as the vertex
+    // everywhere (through their shared end point) but never as itself: it cannot end the branch.
+    int across = -1;
+    for (const auto& [v, e] : {std::pair{left, right}, std::pair{right, left}}) {
+      if (el[v].kind != MatElement::Kind::ReflexVertex) continue;
+      if (el[v].next == e) across = el[v].prev;
+      if (el[v].prev == e) across = el[v].next;
+    }
     auto solve = [&](int g) {
-      if (g == left || g == right) return;
-      int m = mat::equidistant(sites[right], sites[left], sites[g], tol, sol);
-      for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g);
+      if (g == left || g == right || g == across) return;
+      // Along the normal at a flat joint the two sites agree everywhere near it (arcs of one circle,
+      // tangent circles, collinear lines): the joint point stands in for one of them.
+      const Site other = flat ? Site::point(joint) : sites[left];
+      int m = mat::equidistant(sites[right], other, sites[g], tol, sol);
+      for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g, true);
       if (el[g].kind == MatElement::Kind::ReflexVertex) return;
       // Its end points, where they are not reflex vertices (elements of their own).
       for (Vec2 w : {el[g].start, el[g].end}) {
         const bool reflex_start = el[el[g].prev].kind == MatElement::Kind::ReflexVertex && w == el[g].start;
         const bool reflex_end = el[el[g].next].kind == MatElement::Kind::ReflexVertex && w == el[g].end;
         if (reflex_start || reflex_end) continue;
-        m = mat::equidistant(sites[right], sites[left], Site::point(w), tol, sol);
-        for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g);
+        m = mat::equidistant(sites[right], other, Site::point(w), tol, sol);
+        for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g, false);
       }
     };
     // The branch may run down to the boundary vertex where its two elements meet (r = 0 there).
     for (Vec2 w : {el[left].start, el[left].end}) {
       if ((w == el[right].start || w == el[right].end) &&
           distance(e.bis.curve.at(e.bis.curve.param(w)), w) <= slack) {
-        consider(w, 0.0, -1);
+        consider(w, 0.0, -1, false);
       }
     }
-    // Piece by piece from the start, each twice as long as the one before, the first short (an eighth
-    // of the radius), until the nearest end found lies on the pieces searched: an end on a piece is due
-    // to an element touching one of the piece's discs.
+    // Piece by piece from the start, each about half the radius long (or half the shorter of the mean
+    // element length and 1e-3 of the diagonal, near r = 0), until the pieces searched pass the nearest
+    // end found. An element ending the branch on a piece touches one of the piece's discs, and these
+    // all lie in the disc about the piece's start of radius r + 2L (L bounds the piece's length, and
+    // r grows by at most L along it), whose box is queried: the query follows the union of the discs,
+    // which holds no element, instead of its box, which can hold most of a shape.
     ++trace_count;
-    const double length = std::min(mean_length, 1e-3 * diag) + n.r / 8;
-    double searched = 0.0;
-    double reach = std::min(s_max, e.bis.curve.kind == MaCurve::Kind::Line
-                                       ? length
-                                       : length / std::max(e.bis.curve.rho(t0), 1e-300));
-    for (;;) {
-      index.query(sweptDiscs(e.bis, t0 + dir * searched, t0 + dir * reach), [&](int g) {
-        if (tested[g] != trace_count) {
+    const double min_length = std::min(mean_length, 1e-3 * diag);
+    for (double done = 0.0; done < best && done < s_max;) {
+      const double ta = t0 + dir * done;
+      const double ra = std::max(e.bis.r(e.bis.curve, ta), 0.0);
+      const double target = std::max(ra, min_length) / 2;
+      double ds = e.bis.curve.kind == MaCurve::Kind::Line ? target : target / std::max(e.bis.curve.rho(ta), 1e-300);
+      ds = std::min(ds, s_max - done);
+      double length = lengthBound(e.bis.curve, ta, ta + dir * ds);
+      while (!(length <= 2 * target) && ds > 1e-300) {
+        ds /= 2;
+        length = lengthBound(e.bis.curve, ta, ta + dir * ds);
+      }
+      const Vec2 pa = e.bis.curve.at(ta);
+      const double radius = ra + 2 * length + near();
+      Box disc;
+      disc.add(pa - Vec2{radius});
+      disc.add(pa + Vec2{radius});
+      index.query(disc, [&](int g) {
+        if (tested[g] != trace_count && distanceTo(el[g], pa) <= radius) {
           tested[g] = trace_count;
           solve(g);
         }
         return true;
       });
-      if (best <= reach || reach >= s_max) break;
-      searched = reach;
-      reach = std::min({2 * reach, best, s_max});
+      done += ds;
     }
     if (!std::isfinite(best)) {
       const std::string pair = std::to_string(right) + " and " + std::to_string(left);
       return fail("branch of elements " + pair + " has no end", x0);
     }
     e.t_from = t0;
-    int to = findNode(bx);
+    // A branch never ends where it starts (the start is found again at another computed position of
+    // the vertex only when the tolerance merges distinct vertices).
+    int to = findNode(bx, from);
     std::vector<int> around;
     if (to < 0) {
       around = aroundPoint(bx, br, left, right, bg);
-      to = sameVertex(bx, br, around);
+      to = sameVertex(bx, br, around, from);
     }
     if (to < 0) {
       Node m;
