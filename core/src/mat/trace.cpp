@@ -227,6 +227,8 @@ struct Tracer {
     if (std::abs(distance(q, x) - r) > slack) return false;
     if (el[e].kind == MatElement::Kind::ReflexVertex) return true;
     const Site& s = sites[e];
+    // At an arc's centre every point of the arc is a foot.
+    if (s.kind == Site::Kind::Circle && distance(x, s.p) <= near()) return true;
     const Vec2 foot = s.kind == Site::Kind::Line
                           ? x - s.n * s.dist(x)
                           : s.p + s.radius * (x - s.p) / std::max(distance(x, s.p), 1e-300);
@@ -497,6 +499,15 @@ struct Tracer {
         consider(w, 0.0, -1, false);
       }
     }
+    // A convex arc's region is the sector of its centre: a branch of it ends at the centre at the
+    // latest, where the arc's offset collapses (beyond, its distance runs away from the bisector's).
+    for (int v : {left, right}) {
+      const MatElement& a = el[v];
+      if (a.kind == MatElement::Kind::Arc && a.ccw &&
+          distance(e.bis.curve.at(e.bis.curve.param(a.center)), a.center) <= slack) {
+        consider(a.center, a.radius, -1, false);
+      }
+    }
     // Piece by piece from the start, each about half the radius long (or half the shorter of the mean
     // element length and 1e-3 of the diagonal, near r = 0), until the pieces searched pass the nearest
     // end found. An element ending the branch on a piece touches one of the piece's discs, and these
@@ -505,9 +516,18 @@ struct Tracer {
     // which holds no element, instead of its box, which can hold most of a shape.
     ++trace_count;
     const double min_length = std::min(mean_length, 1e-3 * diag);
-    for (double done = 0.0; done < best && done < s_max;) {
+    int pieces = 0;
+    for (double done = 0.0; done < best && done < s_max; ++pieces) {
+      // Pieces are at least min_length / 2 long where the curve is finite: only a numerical fault
+      // could make them shrink without end.
+      if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
+                                          std::to_string(left) + " does not advance", x0);
       const double ta = t0 + dir * done;
-      const double ra = std::max(e.bis.r(e.bis.curve, ta), 0.0);
+      const double r_at = e.bis.r(e.bis.curve, ta);
+      // No empty disc about a point of the shape is wider than its diagonal, and r < 0 is off the
+      // material side: the rest of the curve (towards a parabola's or hyperbola's asymptote) is out.
+      if (!(r_at <= diag && r_at >= -near())) break;
+      const double ra = std::max(r_at, 0.0);
       const double target = std::max(ra, min_length) / 2;
       double ds = e.bis.curve.kind == MaCurve::Kind::Line ? target : target / std::max(e.bis.curve.rho(ta), 1e-300);
       ds = std::min(ds, s_max - done);

@@ -1,0 +1,188 @@
+// The medial axis of shapes with arcs, checked by brute force (no oracle handles arcs): points along
+// every branch are at distance r from the boundary and from the branch's two elements; random interior
+// points lie in the Voronoi region of their nearest element. Shapes: the shipped samples, biarc
+// approximated glyphs, random polygons with every edge bent into an arc, plates with round holes and
+// slots, concentric and touching-tolerance circles.
+#include <matmesh/approximate.hpp>
+#include <matmesh/io.hpp>
+#include <matmesh/mat.hpp>
+#include <matmesh/mat_io.hpp>
+#include <matmesh/validate.hpp>
+
+#include "test_util.hpp"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <sstream>
+
+using namespace matmesh;
+
+namespace {
+
+double boundaryDistance(const MedialAxis& m, Vec2 x, int* nearest = nullptr, double* second = nullptr) {
+  double best = std::numeric_limits<double>::infinity(), next = best;
+  for (int e = 0; e < static_cast<int>(m.elements.size()); ++e) {
+    const double d = distanceTo(m.elements[e], x);
+    if (d < best) {
+      next = best;
+      best = d;
+      if (nearest) *nearest = e;
+    } else if (d < next) {
+      next = d;
+    }
+  }
+  if (second) *second = next;
+  return best;
+}
+
+bool insidePolygon(const std::vector<Vec2>& p, Vec2 x) {
+  bool in = false;
+  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+    if ((p[i].y > x.y) != (p[j].y > x.y) &&
+        x.x < (p[j].x - p[i].x) * (x.y - p[i].y) / (p[j].y - p[i].y) + p[i].x) {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+// "" or the first problems found.
+std::string bruteForce(const Shape& shape, const MatParams& params = {}, int interior_points = 200) {
+  const MedialAxis m = computeMedialAxis(shape, params);
+  std::ostringstream os;
+  if (!m.error.empty()) return "engine error: " + m.error;
+  for (const auto& p : checkMedialAxis(m)) os << "invariant: " << p << "\n";
+  const double diag = shape.boundingBox().diagonal();
+  const double tol = 1e-7 * diag;
+  int problems = 0;
+  for (int b = 0; b < static_cast<int>(m.branches.size()) && problems < 5; ++b) {
+    const MaBranch& br = m.branches[b];
+    for (int k = 1; k < 16; ++k) {
+      const double s = k / 16.0;
+      const Vec2 x = br.pointAt(s);
+      const double r = br.radiusAt(s);
+      const double d = boundaryDistance(m, x);
+      const double da = distanceTo(m.elements[br.element_a], x), db = distanceTo(m.elements[br.element_b], x);
+      if (std::abs(d - r) > tol || std::abs(da - r) > tol || std::abs(db - r) > tol) {
+        os << "branch " << b << " at s " << s << " (" << x.x << ", " << x.y << "): r " << r << ", boundary "
+           << d << ", its elements " << da << " and " << db << "\n";
+        ++problems;
+        break;
+      }
+    }
+  }
+  // Random interior points in the region of their nearest element (unless two are nearly as near).
+  std::mt19937 rng(7);
+  const Box box = shape.boundingBox();
+  std::uniform_real_distribution<double> ux(box.min.x, box.max.x), uy(box.min.y, box.max.y);
+  std::vector<std::vector<Vec2>> regions(m.regions.size());
+  for (int tried = 0, done = 0; done < interior_points && tried < 100 * interior_points && problems < 5; ++tried) {
+    const Vec2 x{ux(rng), uy(rng)};
+    if (!shape.contains(x)) continue;
+    int e = -1;
+    double second = 0;
+    const double d = boundaryDistance(m, x, &e, &second);
+    if (second - d < 1e-4 * diag) continue;
+    ++done;
+    if (regions[e].empty()) regions[e] = io::sampleRegion(m, e, 1e-6 * diag);
+    if (!insidePolygon(regions[e], x)) {
+      os << "(" << x.x << ", " << x.y << ") is nearest to element " << e << " but outside its region\n";
+      ++problems;
+    }
+  }
+  return os.str();
+}
+
+Loop bentPolygon(const std::vector<Vec2>& p, std::mt19937& rng, double max_bulge) {
+  std::uniform_real_distribution<double> ub(-max_bulge, max_bulge);
+  Loop l;
+  for (size_t i = 0; i < p.size(); ++i) l.elements.push_back(Arc::fromBulge(p[i], p[(i + 1) % p.size()], ub(rng)));
+  return l;
+}
+
+Loop slot(Vec2 a, Vec2 b, double w) {
+  // A stadium from a to b of half-width w, clockwise (a hole).
+  const Vec2 d = (b - a) / distance(a, b), n = perpLeft(d);
+  Loop l;
+  l.elements.push_back(Line{a + w * n, b + w * n});
+  l.elements.push_back(Arc::fromBulge(b + w * n, b - w * n, -1.0));
+  l.elements.push_back(Line{b - w * n, a - w * n});
+  l.elements.push_back(Arc::fromBulge(a - w * n, a + w * n, -1.0));
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("mat arcs: the shipped samples and the glyph outlines pass the brute-force checks") {
+  std::vector<std::string> files;
+  for (const auto& f : std::filesystem::directory_iterator(MATMESH_ASSETS)) files.push_back(f.path().string());
+  for (const auto& f : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/svg")) {
+    if (f.path().extension() == ".svg") files.push_back(f.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  REQUIRE(files.size() >= 10);
+  for (const auto& file : files) {
+    const io::Loaded loaded = io::load(file);
+    for (size_t r = 0; r < loaded.regions.size(); ++r) {
+      INFO(file << " region " << r);
+      CHECK(bruteForce(approximateCurves(loaded.regions[r], kDefaultCurveTolerance)) == "");
+    }
+  }
+}
+
+TEST_CASE("mat arcs: circles, annuli, and circles nearly touching") {
+  CHECK(bruteForce(Shape{test::circle({0, 0}, 1), {}}) == "");
+  CHECK(bruteForce(Shape{test::circle({0, 0}, 5), {test::circle({0, 0}, 2, false)}}) == "");
+  CHECK(bruteForce(Shape{test::circle({0, 0}, 5), {test::circle({1, 0.5}, 2, false)}}) == "");
+  // A hole 1e-5 of the diagonal from the outer circle.
+  CHECK(bruteForce(Shape{test::circle({0, 0}, 5), {test::circle({3, 0}, 2 - 1e-4, false)}}) == "");
+  Shape plate{test::rectangle({0, 0}, {10, 6}), {}};
+  for (int i = 0; i < 4; ++i) plate.holes.push_back(test::circle({1.5 + 2.3 * i, 3}, 0.8, false));
+  CHECK(bruteForce(plate) == "");
+  Shape slots{test::rectangle({0, 0}, {10, 6}), {slot({2, 2}, {8, 2}, 0.5), slot({2, 4.2}, {8, 4.2}, 0.5)}};
+  CHECK(bruteForce(slots) == "");
+}
+
+// The smallest material angle at a joint of the shape's loops (2π at a reflex cusp, 0 at a spike).
+double sharpestJoint(const Shape& s) {
+  std::vector<const Loop*> loops{&s.outer};
+  for (const auto& h : s.holes) loops.push_back(&h);
+  double sharpest = kPi;
+  for (const Loop* l : loops) {
+    for (size_t i = 0; i < l->elements.size(); ++i) {
+      const Vec2 t0 = tangentAt(l->elements[i], 1.0), t1 = tangentAt(l->elements[(i + 1) % l->elements.size()], 0.0);
+      const double material = kPi - std::atan2(cross(t0, t1), dot(t0, t1));
+      sharpest = std::min({sharpest, material, 2 * kPi - material});
+    }
+  }
+  return sharpest;
+}
+
+// Known limit, left out of the sample: two arcs meeting in a spike or reflex cusp sharper than about
+// 1e-3 rad between nearly tangent circles (about 0.3 % of these shapes, e.g. seed 32 trials 803 and
+// 847) end with "branch ... has no end": the bisector's sheet is not resolved there.
+TEST_CASE("mat arcs: 200 random polygons with every edge bent into an arc") {
+  const unsigned seed = 31;
+  std::mt19937 rng(seed);
+  int compared = 0, failed = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::uniform_int_distribution<int> un(3, 24);
+    Shape s{bentPolygon(test::randomStar(rng, un(rng), {0, 0}, 0.4, 1.0), rng, 0.4), {}};
+    if (trial % 2) {
+      std::vector<Vec2> hole = test::randomStar(rng, 6, {0, 0}, 0.1, 0.2);
+      std::reverse(hole.begin(), hole.end());
+      s.holes.push_back(bentPolygon(hole, rng, 0.3));
+    }
+    s = normalize(s);
+    if (hasErrors(validate(s)) || sharpestJoint(s) < 0.01) continue;
+    ++compared;
+    const std::string diff = bruteForce(s, {}, 50);
+    if (!diff.empty() && ++failed <= 5) {
+      INFO("seed " << seed << " trial " << trial);
+      CHECK(diff == "");
+    }
+  }
+  CHECK(failed == 0);
+  CHECK(compared > 100);
+}
