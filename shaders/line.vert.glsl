@@ -4,6 +4,8 @@
 // width plus a pixel of fringe on every side. line.frag.glsl cuts the quad down to a capsule, so the
 // segments of a polyline join with round joins.
 layout(location = 0) in vec4 a_segment;  // the two end points, world units relative to the layer origin
+layout(location = 1) in vec4 a_color0;   // the end points' colours (white: the layer's colour alone)
+layout(location = 2) in vec4 a_color1;
 
 uniform vec2 u_offset;       // layer origin minus camera centre, world units
 uniform float u_scale;       // pixels per world unit
@@ -12,12 +14,16 @@ uniform float u_half_width;  // half the line width, pixels
 
 flat out vec2 v_p0;  // end points in window pixels, the frame of gl_FragCoord (y up)
 flat out vec2 v_p1;
+flat out vec4 v_c0;
+flat out vec4 v_c1;
 
 vec2 toPixel(vec2 p) { return (p + u_offset) * u_scale + 0.5 * u_viewport; }
 
 void main() {
   v_p0 = toPixel(a_segment.xy);
   v_p1 = toPixel(a_segment.zw);
+  v_c0 = a_color0;
+  v_c1 = a_color1;
   vec2 d = v_p1 - v_p0;
   float len = length(d);
   vec2 along = len > 1e-6 ? d / len : vec2(1.0, 0.0);

@@ -14,6 +14,8 @@
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -21,7 +23,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
 add_library(matmesh_scene STATIC ${SCENE_SOURCES})
 target_include_directories(matmesh_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(matmesh_scene PUBLIC matmesh)
+# mat_io.hpp (the core's samplers of branches and regions) names nlohmann's forward declarations.
+target_link_libraries(matmesh_scene PUBLIC matmesh nlohmann_json::nlohmann_json)
 
 # Shaders: shaders/*.glsl become raw string literals in a generated source, rebuilt when one changes.
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
@@ -55,7 +58,7 @@ list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main_window.cpp)
 add_library(matmesh_app STATIC ${APP_SOURCES})
 # Where the Samples menu looks (MATMESH_ASSETS in the environment overrides it at run time).
 target_compile_definitions(matmesh_app PUBLIC MATMESH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(matmesh_app PUBLIC matmesh_render matmesh_imgui_gl3 CLI11::CLI11)
+target_link_libraries(matmesh_app PUBLIC matmesh_render matmesh_imgui_gl3 CLI11::CLI11 Threads::Threads)
 
 add_executable(matmesh-viewer app/main_window.cpp)
 target_link_libraries(matmesh-viewer PRIVATE matmesh_app glfw OpenGL::GL)

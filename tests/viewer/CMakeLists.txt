@@ -1,6 +1,7 @@
 # Viewer tests; all run in the normal test run without an X server.
 #   matmesh-viewer-scene-tests   the GL-free scene: what is drawn, picking, camera, the draw mode
-#   matmesh-viewer-golden-tests  golden images and pixel assertions, rendered in process with OSMesa.
+#   matmesh-viewer-golden-tests  golden images and pixel assertions of every stage, rendered in process
+#                                with OSMesa, and the medial axis worker thread.
 #                                Regenerate the goldens on purpose with
 #                                  MATMESH_UPDATE_GOLDENS=1 ctest --test-dir build -R golden
 #   viewer-window-smoke          the real GLFW window under Xvfb (skipped when xvfb-run is missing)
@@ -15,7 +16,8 @@ target_include_directories(matmesh_image_compare PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(matmesh_image_compare PUBLIC matmesh_render)
 
 # OSMesa only, never libGL (TOOLCHAIN.md): matmesh_headless brings libOSMesa.
-add_executable(matmesh-viewer-golden-tests golden_test.cpp scene_main.cpp)
+add_executable(matmesh-viewer-golden-tests golden_test.cpp stage_golden_test.cpp worker_test.cpp export_test.cpp
+  scene_main.cpp)
 target_link_libraries(matmesh-viewer-golden-tests PRIVATE
   matmesh_headless matmesh_image_compare doctest::doctest)
 target_compile_definitions(matmesh-viewer-golden-tests PRIVATE
@@ -45,6 +47,17 @@ add_test(NAME viewer-headless-screenshot
          COMMAND env -u DISPLAY $<TARGET_FILE:matmesh-viewer> --headless --size 640x400
                  --screenshot ${CMAKE_CURRENT_BINARY_DIR}/headless-plate.png ${SAMPLE})
 set_tests_properties(viewer-headless-screenshot PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
+# The stages by name, with an offset distance; an unknown stage is bad usage (exit 2).
+foreach(stage shape offsets mat regions)
+  add_test(NAME viewer-headless-stage-${stage}
+           COMMAND sh -c "rm -f \"$1\"; \"$0\" --headless --size 320x200 --stage $2 --offset 0.5 --screenshot \"$1\" \"$3\" && [ -s \"$1\" ]"
+                   $<TARGET_FILE:matmesh-viewer> ${CMAKE_CURRENT_BINARY_DIR}/headless-${stage}.png ${stage} ${SAMPLE})
+  set_tests_properties(viewer-headless-stage-${stage} PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
+endforeach()
+add_test(NAME viewer-headless-bad-stage
+         COMMAND sh -c "\"$0\" --headless --stage mesh --screenshot never.png \"$1\" 2>&1; echo exit=$?"
+                 $<TARGET_FILE:matmesh-viewer> ${SAMPLE})
+set_tests_properties(viewer-headless-bad-stage PROPERTIES PASS_REGULAR_EXPRESSION "--stage.*\nexit=2")
 # A file that does not load: exit code 1 and the reader's one-line error, no picture written.
 add_test(NAME viewer-headless-bad-input
          COMMAND sh -c "rm -f \"$1\"; \"$0\" --headless --screenshot \"$1\" \"$2\" 2>&1; echo exit=$?; [ ! -e \"$1\" ] || echo written"

@@ -3,11 +3,7 @@
 // its layer's colour where the camera projects it, that the fill covers the material and not the
 // holes (the stencil even-odd rule), that a hidden layer leaves no pixel of its colour, and that
 // hovering, clicking and drawing through the viewer's real frame code show what they should.
-//
-// Goldens live in tests/viewer/golden/; after a deliberate change regenerate them with
-//   MATMESH_UPDATE_GOLDENS=1 ctest --test-dir build -R golden
-// On a mismatch, NAME-expected.png, NAME-actual.png and NAME-diff.png are written to
-// MATMESH_GOLDEN_OUT (the build's tests/viewer/golden-out/).
+// Goldens and how to regenerate them: golden_util.hpp.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -16,116 +12,14 @@
 #include <matmesh/io.hpp>
 
 #include "app/recent_files.hpp"
-#include "headless/shot.hpp"
-#include "image_compare.hpp"
+#include "golden_util.hpp"
 #include "scene/shape_layers.hpp"
 
 using namespace matmesh;
 using namespace matmesh::viewer;
-
-namespace {
+using namespace matmesh::viewer::test;
 
 namespace fs = std::filesystem;
-
-const std::string kAssets = MATMESH_ASSETS;
-const std::string kGoldenDir = MATMESH_GOLDEN_DIR;
-const std::string kOutDir = MATMESH_GOLDEN_OUT;
-
-void checkGolden(const std::string& name, const Image& actual) {
-  const std::string golden = kGoldenDir + "/" + name + ".png";
-  if (const char* update = std::getenv("MATMESH_UPDATE_GOLDENS"); update && std::string(update) == "1") {
-    writePng(actual, golden);
-    MESSAGE("updated " << golden);
-    return;
-  }
-  fs::create_directories(kOutDir);
-  if (!fs::exists(golden)) {
-    writePng(actual, kOutDir + "/" + name + "-actual.png");
-    FAIL_CHECK("no golden " << golden << ": MATMESH_UPDATE_GOLDENS=1 ctest -R golden makes it");
-    return;
-  }
-  const Image expected = readPng(golden);
-  const test::ImageDiff d = test::compareImages(expected, actual);
-  if (!test::matches(d)) {
-    writePng(expected, kOutDir + "/" + name + "-expected.png");
-    writePng(actual, kOutDir + "/" + name + "-actual.png");
-    if (d.same_size) writePng(d.diff, kOutDir + "/" + name + "-diff.png");
-  }
-  CHECK_MESSAGE(test::matches(d), name << ": " << test::describe(d) << " (see " << kOutDir << ")");
-}
-
-ShotOptions canvas(const std::string& input, int width = 320, int height = 240) {
-  ShotOptions o;
-  o.input = input;
-  o.width = width;
-  o.height = height;
-  o.panels = false;
-  return o;
-}
-
-int channel(float v) { return int(std::lround(v * 255.0f)); }
-
-bool near(const std::uint8_t* p, Color c, int tol = test::kSmallDelta) {
-  return std::abs(p[0] - channel(c.r)) <= tol && std::abs(p[1] - channel(c.g)) <= tol &&
-         std::abs(p[2] - channel(c.b)) <= tol;
-}
-
-/// Whether a pixel of the 3 × 3 block around the projected point has the colour (the point is
-/// continuous, the line's full-coverage core is a pixel or two wide).
-bool colourAt(const Shot& shot, Vec2 world, Color c) {
-  const Vec2 px = shot.camera.worldToPixel(world);
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int x = int(std::floor(px.x)) + dx, y = int(std::floor(px.y)) + dy;
-      if (x >= 0 && y >= 0 && x < shot.image.width && y < shot.image.height &&
-          near(shot.image.pixel(x, y), c))
-        return true;
-    }
-  return false;
-}
-
-const std::uint8_t* pixelAt(const Shot& shot, Vec2 world) {
-  const Vec2 px = shot.camera.worldToPixel(world);
-  return shot.image.pixel(int(std::floor(px.x)), int(std::floor(px.y)));
-}
-
-size_t countColour(const Image& img, Color c) {
-  size_t n = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) n += near(img.pixel(x, y), c);
-  return n;
-}
-
-/// `top` with its alpha over an opaque `bottom`, as the blend unit computes it.
-Color over(Color top, Color bottom) {
-  return {top.r * top.a + bottom.r * (1 - top.a), top.g * top.a + bottom.g * (1 - top.a),
-          top.b * top.a + bottom.b * (1 - top.a), 1.0f};
-}
-
-FrameInput pointerAt(Vec2 px, bool left = false) {
-  FrameInput in;
-  in.mouse = px;
-  in.buttons[0] = left;
-  return in;
-}
-
-/// A key pressed for one frame and released the next (ImGui sees the press on the transition).
-void pressKey(std::vector<FrameInput>& script, int key, bool ctrl, Vec2 mouse) {
-  FrameInput down = pointerAt(mouse), up = pointerAt(mouse);
-  down.keys = {key};
-  down.ctrl = up.ctrl = ctrl;
-  script.push_back(down);
-  script.push_back(up);
-}
-
-/// A left click at px: pointer there, button down for one frame, up again.
-void clickAt(std::vector<FrameInput>& script, Vec2 px) {
-  script.push_back(pointerAt(px));
-  script.push_back(pointerAt(px, true));
-  script.push_back(pointerAt(px));
-}
-
-}  // namespace
 
 TEST_CASE("golden: plate, arcs and two holes (a circle and a slot)") {
   checkGolden("shape-plate", renderShot(canvas(kAssets + "/plate.json")).image);

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Smoke test of the real window: matmesh-viewer under Xvfb renders a few frames of a sample with its
 # panels and writes a screenshot; then, canvas only, its picture must match the headless binary's of
-# the same input at the same size (TOOLCHAIN.md: GLX under Xvfb and OSMesa draw the same; the panels'
+# the same input at the same size, for the shape and every medial axis stage (TOOLCHAIN.md: GLX under Xvfb and OSMesa draw the same; the panels'
 # status line holds timings, so it cannot be compared). Exit 77 (CTest: skipped) without xvfb-run.
 # Usage: window_smoke.sh VIEWER IMAGE_DIFF INPUT OUT_DIR
 set -u
@@ -23,4 +23,17 @@ env -u DISPLAY "$viewer" --headless --no-panels --size 1024x640 --frames 4 --scr
   "$input" || { echo "FAIL: the headless render failed"; exit 1; }
 "$image_diff" "$out/headless.png" "$out/window.png" "$out/diff.png" ||
   { echo "FAIL: window and headless pictures differ (see $out)"; exit 1; }
-echo "window and headless pictures match"
+# The medial axis stages: the window computes the axis on its worker thread and waits for it before a
+# screenshot, so its picture of each stage matches the headless one too. Xvfb's pointer rests in the
+# middle of the screen, over a pickable region: the hover overlay is hidden for the comparison.
+for stage in offsets mat regions; do
+  run_window --stage "$stage" --screenshot "$out/window-ui-$stage.png" ||
+    { echo "FAIL: the window did not render the $stage stage"; exit 1; }
+  run_window --stage "$stage" --no-panels --hide Hover --screenshot "$out/window-$stage.png" ||
+    { echo "FAIL: the window did not render the $stage stage"; exit 1; }
+  env -u DISPLAY "$viewer" --headless --no-panels --hide Hover --size 1024x640 --frames 4 --stage "$stage" \
+    --screenshot "$out/headless-$stage.png" "$input" || { echo "FAIL: the headless $stage render failed"; exit 1; }
+  "$image_diff" "$out/headless-$stage.png" "$out/window-$stage.png" "$out/diff-$stage.png" ||
+    { echo "FAIL: window and headless pictures of the $stage stage differ (see $out)"; exit 1; }
+done
+echo "window and headless pictures match, every stage"

@@ -116,6 +116,9 @@ int main(int argc, char** argv) {
     config.hidden_layers = o.hidden;
     config.ui_scale = scale_x;
     config.recent_file = shot ? "" : RecentFiles::defaultFile();
+    config.stage = parseStage(o.stage).value_or(Stage::Shape);  // CLI11 checked the name
+    config.offset = o.offset;
+    config.wake = [] { glfwPostEmptyEvent(); };  // a medial axis is ready: draw it now
     config.assets_dir = MATMESH_ASSETS_DIR;
     if (const char* assets = std::getenv("MATMESH_ASSETS"); assets && *assets) config.assets_dir = assets;
     Viewer viewer(config);
@@ -128,11 +131,17 @@ int main(int argc, char** argv) {
 
     std::string title;
     for (int frame = 0; status == 0 && !glfwWindowShouldClose(window) && !viewer.state().quit; ++frame) {
-      // Idle redraws are capped (events wake the loop at once), so an unchanged picture costs little.
-      if (shot)
+      // Idle redraws are capped (events wake the loop at once), so an unchanged picture costs little;
+      // playback and a medial axis on its way draw every frame. A screenshot waits for the axis, as
+      // the headless frames do, so it shows the stage asked for.
+      if (shot) {
         glfwPollEvents();
-      else
+        viewer.waitForMedialAxis();
+      } else if (viewer.animating()) {
+        glfwPollEvents();
+      } else {
         glfwWaitEventsTimeout(0.05);
+      }
       if (!g_dropped.empty()) {
         viewer.open(g_dropped.front());
         g_dropped.clear();

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include "scene/stage.hpp"
+
 namespace matmesh::viewer {
 
 void addOptions(CLI::App& app, Options& o) {
@@ -24,7 +26,13 @@ void addOptions(CLI::App& app, Options& o) {
          },
          "Frame size in pixels, WxH (default 1280x800)")
       ->type_name("WxH");
-  app.add_option("--stage", o.stage, "Stage to show")->check(CLI::IsMember(kStages))->capture_default_str();
+  std::vector<std::string> stages;
+  for (Stage s : kAllStages) stages.push_back(stageName(s));
+  app.add_option("--stage", o.stage, "Stage to show")->check(CLI::IsMember(stages))->capture_default_str();
+  app.add_option("--offset", o.offset,
+                 "Offset distance h of the offsets stage (default: a third of the largest radius)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("H");
   app.add_option("--frames", o.frames, "Frames to render before the screenshot")
       ->check(CLI::Range(2, 100000))
       ->capture_default_str();

@@ -13,17 +13,15 @@ struct Options {
   bool headless = false;            // --headless: render with OSMesa, no window system
   std::string screenshot;           // --screenshot OUT.png: write the last frame and exit
   int width = 1280, height = 800;   // --size WxH: window or off-screen frame size, pixels
-  std::string stage = "shape";      // --stage: what to show (the stages that exist in this build)
+  std::string stage = "shape";      // --stage: what to show (stage.hpp's names)
+  double offset = -1.0;             // --offset H: the offset distance of the offsets stage (< 0: a third
+                                    //   of the largest radius)
   int frames = 3;                   // --frames N: frames rendered before the screenshot (>= 2: ImGui's
                                     //   first frame lacks its resize grips, TOOLCHAIN.md)
   bool panels = true;               // --no-panels: the canvas alone (golden images)
   std::vector<std::string> hidden;  // --hide LAYER (repeatable): layers to start hidden
   bool timing = false;              // --timing: print first and steady frame times (headless)
 };
-
-/// The stages `--stage` accepts. The offset, medial axis and region stages join when the core's mat
-/// stage exists (core/include/matmesh/mat.hpp).
-inline const std::vector<std::string> kStages = {"shape"};
 
 /// Declares the options above on `app`.
 void addOptions(CLI::App& app, Options& options);

@@ -11,13 +11,19 @@
 #include <fstream>
 #include <matmesh/approximate.hpp>
 #include <matmesh/io.hpp>
+#include <matmesh/mat_io.hpp>
+#include <nlohmann/json.hpp>
 
 #include "app/files.hpp"
 #include "app/keys.hpp"
+#include "app/offsets_svg.hpp"
 #include "panels/panels.hpp"
 #include "render/image.hpp"
 #include "scene/draft_layers.hpp"
 #include "scene/grid.hpp"
+#include "scene/mat_layers.hpp"
+#include "scene/offset_layers.hpp"
+#include "scene/region_layers.hpp"
 #include "scene/shape_layers.hpp"
 
 namespace matmesh::viewer {
@@ -38,10 +44,20 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Playback moves h by the largest radius in this many frames at speed 1: a frame's h depends on the
+// frame count, never on the clock, so a picture at a given h is reproducible.
+constexpr double kPlayFrames = 240.0;
+
+bool isMedialAxisPick(const PickId& id) {
+  return id.kind != PickId::Kind::None && id.kind != PickId::Kind::BoundaryElement;
+}
+
 }  // namespace
 
-Viewer::Viewer(ViewerConfig config) : renderer_(std::make_unique<Renderer>()) {
+Viewer::Viewer(ViewerConfig config) : renderer_(std::make_unique<Renderer>()), worker_(config.wake) {
   s_.config = std::move(config);
+  s_.stage = s_.config.stage;
+  s_.offset_h = s_.config.offset;
   s_.show_panels = s_.config.panels;
   s_.recent = RecentFiles(s_.config.recent_file);
   s_.curve_tolerance = kDefaultCurveTolerance;
@@ -50,6 +66,9 @@ Viewer::Viewer(ViewerConfig config) : renderer_(std::make_unique<Renderer>()) {
   s_.browse_dir = fs::current_path(ec).string();
   s_.save_path = "drawing.json";
   s_.screenshot_path = "matmesh.png";
+  s_.mat_svg_path = "medial-axis.svg";
+  s_.mat_json_path = "medial-axis.json";
+  s_.offsets_svg_path = "offsets.svg";
   pending_hidden_.insert(s_.config.hidden_layers.begin(), s_.config.hidden_layers.end());
 }
 
@@ -57,8 +76,20 @@ void Viewer::post(Message::Level level, std::string text) { s_.message = {level,
 
 void Viewer::setDocument(Document doc) {
   doc.revision = next_doc_revision_++;
+  // A drawing being edited keeps its last axis on show until the new one is ready; another shape
+  // starts afresh.
+  const bool edit = s_.mode == Mode::Draw && doc.path.empty() && !doc.regions.empty();
   s_.doc = std::move(doc);
   s_.hovered = s_.selected = canvas_hover_ = {};
+  if (!edit && s_.mat) {
+    s_.mat.reset();
+    ++s_.mat_serial;
+    s_.events.clear();
+    s_.largest_radius = 0.0;
+    s_.mat_error.clear();
+    s_.offset_h = s_.config.offset;
+    s_.playing = false;
+  }
 }
 
 bool Viewer::open(const std::string& path) {
@@ -80,6 +111,9 @@ bool Viewer::open(const std::string& path) {
                                                    : p.parent_path() / (p.stem().string() + ".json");
     s_.save_path = json.string();
     s_.screenshot_path = p.stem().string() + ".png";
+    s_.mat_svg_path = p.stem().string() + "-mat.svg";
+    s_.mat_json_path = p.stem().string() + "-mat.json";
+    s_.offsets_svg_path = p.stem().string() + "-offsets.svg";
     char text[160];
     std::snprintf(text, sizeof text, "opened %zu region(s) in %.1f ms", count, msSince(t0));
     post(s_.doc.warnings.empty() ? Message::Level::Info : Message::Level::Warning,
@@ -162,8 +196,113 @@ double Viewer::gridSpacing() const {
                              : autoGridSpacing(s_.camera.scale(), 24.0 * s_.config.ui_scale);
 }
 
+void Viewer::setStage(Stage stage) {
+  if (stage == s_.stage) return;
+  s_.stage = stage;
+  s_.playing = false;
+  s_.hovered = s_.selected = canvas_hover_ = {};
+}
+
+void Viewer::stepEvent(bool forward) {
+  s_.playing = false;
+  s_.offset_h = adjacentEventH(s_.events, std::max(s_.offset_h, 0.0), forward, s_.largest_radius);
+}
+
+void Viewer::togglePlay() {
+  if (s_.playing || s_.largest_radius <= 0) {
+    s_.playing = false;
+    return;
+  }
+  if (s_.offset_h >= s_.largest_radius) s_.offset_h = 0.0;
+  s_.playing = true;
+}
+
+void Viewer::requestMedialAxis() {
+  const bool wanted = needsMedialAxis(s_.stage) && !s_.doc.regions.empty();
+  if (wanted && (s_.doc.revision != asked_revision_ || s_.curve_tolerance != asked_tolerance_ ||
+                 s_.threshold_angle_deg != asked_angle_)) {
+    worker_.submit({s_.doc.revision, s_.doc.regions, s_.curve_tolerance, s_.threshold_angle_deg});
+    asked_revision_ = s_.doc.revision;
+    asked_tolerance_ = s_.curve_tolerance;
+    asked_angle_ = s_.threshold_angle_deg;
+  }
+  s_.mat_busy = worker_.busy();
+}
+
+void Viewer::takeMedialAxis() {
+  std::optional<MatResult> r = worker_.take();
+  if (!r || r->revision != s_.doc.revision) return;
+  s_.mat = std::move(r);
+  ++s_.mat_serial;
+  s_.events = offsetEvents(s_.mat->domains);
+  s_.largest_radius = largestRadius(s_.mat->domains);
+  s_.mat_error = s_.mat->error;
+  if (s_.offset_h < 0) s_.offset_h = s_.largest_radius / 3.0;
+  s_.offset_h = std::min(s_.offset_h, s_.largest_radius);
+  // Indices into the old axis name nothing in the new one.
+  if (isMedialAxisPick(s_.hovered)) s_.hovered = canvas_hover_ = {};
+  if (isMedialAxisPick(s_.selected)) s_.selected = {};
+  size_t points = 0, branches = 0;
+  for (const MatDomain& d : s_.mat->domains) {
+    points += d.axis.branch_points.size();
+    branches += d.axis.branches.size();
+  }
+  char text[200];
+  std::snprintf(text, sizeof text, "medial axis in %.1f ms: %zu branch points, %zu branches, %zu stages",
+                s_.mat->ms, points, branches, s_.events.size());
+  post(s_.mat_error.empty() ? Message::Level::Info : Message::Level::Error,
+       s_.mat_error.empty() ? text : "medial axis: " + s_.mat_error);
+}
+
+void Viewer::advancePlayback() {
+  if (!s_.playing) return;
+  if (s_.stage != Stage::Offsets || s_.largest_radius <= 0) {
+    s_.playing = false;
+    return;
+  }
+  s_.offset_h = std::min(s_.largest_radius, s_.offset_h + s_.play_speed * s_.largest_radius / kPlayFrames);
+  if (s_.offset_h >= s_.largest_radius) s_.playing = false;
+}
+
+bool Viewer::exportMedialAxis(const std::string& path) {
+  if (!s_.mat || s_.mat->domains.empty() || !s_.mat->error.empty()) {
+    post(Message::Level::Error, "nothing to export: there is no medial axis without errors");
+    return false;
+  }
+  std::vector<MedialAxis> axes;
+  for (const MatDomain& d : s_.mat->domains) axes.push_back(d.axis);
+  try {
+    const std::string source = s_.doc.path.empty() ? s_.doc.name : s_.doc.path;
+    io::writeFile(path, fs::path(path).extension() == ".svg"
+                            ? io::matToSvg(axes, source)
+                            : io::matToJson(axes, source, s_.mat->threshold_angle_deg).dump() + "\n");
+  } catch (const std::exception& e) {
+    post(Message::Level::Error, e.what());
+    return false;
+  }
+  post(Message::Level::Info, "wrote " + path);
+  return true;
+}
+
+bool Viewer::exportOffsets(const std::string& path) {
+  if (!s_.mat || s_.mat->domains.empty() || s_.offset_h < 0) {
+    post(Message::Level::Error, "nothing to export: there is no medial axis yet");
+    return false;
+  }
+  try {
+    io::writeFile(path, offsetsToSvg(s_.mat->domains, s_.offset_h, s_.doc.name));
+  } catch (const std::exception& e) {
+    post(Message::Level::Error, e.what());
+    return false;
+  }
+  post(Message::Level::Info, "wrote " + path);
+  return true;
+}
+
 void Viewer::frame() {
   frame_start_ = std::chrono::steady_clock::now();
+  s_.hovered_event = -1;  // the event list sets it while a row is under the pointer
+  takeMedialAxis();       // first, so panels and shortcuts of this frame see the newest axis
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 fb{io.DisplaySize.x * io.DisplayFramebufferScale.x,
                 io.DisplaySize.y * io.DisplayFramebufferScale.y};
@@ -175,6 +314,8 @@ void Viewer::frame() {
   if (s_.show_panels) drawPanels();
   canvasInput();
   shortcuts();
+  requestMedialAxis();  // after the panels and shortcuts that change the stage or the parameters
+  advancePlayback();
   updateScene();
 }
 
@@ -190,8 +331,10 @@ void Viewer::drawPanels() {
                                     ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
   if (ImGui::Begin("##side", nullptr, side)) {
     filePanel(*this);
-    layersPanel(*this);
+    stagePanel(*this);
+    offsetsPanel(*this);
     inspectorPanel(*this);
+    layersPanel(*this);
     drawPanel(*this);
   }
   ImGui::End();
@@ -274,6 +417,13 @@ void Viewer::shortcuts() {
   if (pressed('E')) startDrawing(true);
   if (pressed('G')) s_.snap = !s_.snap;
   if (pressed('P')) requestScreenshot(s_.screenshot_path);
+  for (Stage st : kAllStages)
+    if (pressed('1' + int(st))) setStage(st);
+  if (s_.stage == Stage::Offsets) {
+    if (pressed(key::kSpace)) togglePlay();
+    if (pressed(key::kLeft)) stepEvent(false);
+    if (pressed(key::kRight)) stepEvent(true);
+  }
   if (pressed(key::kEqual)) s_.camera.zoomAbout(s_.canvas.center(), 1.25);
   if (pressed(key::kMinus)) s_.camera.zoomAbout(s_.canvas.center(), 1.0 / 1.25);
   if (draw) {
@@ -325,8 +475,10 @@ void Viewer::updateScene() {
     built_doc_ = s_.doc.revision;
     built_scale_ = scale;
   }
-  if (shapes || s_.hovered != built_hover_) buildHighlight(sc, layer::kHover, s_.hovered);
-  if (shapes || s_.selected != built_selection_) buildHighlight(sc, layer::kSelection, s_.selected);
+  const bool stage_rebuilt = updateStageLayers(shapes, tolerance);
+  const bool picks = shapes || stage_rebuilt;
+  if (picks || s_.hovered != built_hover_) buildHighlight(sc, layer::kHover, s_.hovered);
+  if (picks || s_.selected != built_selection_) buildHighlight(sc, layer::kSelection, s_.selected);
   built_hover_ = s_.hovered;
   built_selection_ = s_.selected;
 
@@ -362,6 +514,51 @@ void Viewer::updateScene() {
       ++it;
     }
   }
+}
+
+bool Viewer::updateStageLayers(bool rebuild, double tolerance) {
+  Scene& sc = s_.scene;
+  if (s_.stage != built_stage_) {
+    for (const char* name : stageLayers(built_stage_)) sc.clear(name);
+    built_stage_ = s_.stage;
+    rebuild = true;
+  }
+  if (s_.mat_serial != built_mat_) {
+    built_mat_ = s_.mat_serial;
+    rebuild = true;
+  }
+  const std::vector<MatDomain>& domains = s_.domains();
+  switch (s_.stage) {
+    case Stage::Shape:
+      return false;
+    case Stage::Offsets: {
+      if (rebuild || s_.offset_h != built_h_) {
+        s_.contours = buildOffsetLayers(sc, domains, s_.offset_h, tolerance);
+        built_h_ = s_.offset_h;
+      }
+      const bool valid = s_.hovered_event >= 0 && s_.hovered_event < int(s_.events.size());
+      if (rebuild || s_.hovered_event != built_event_)
+        buildEventLayer(sc, domains, valid ? &s_.events[size_t(s_.hovered_event)] : nullptr, tolerance);
+      built_event_ = s_.hovered_event;
+      break;
+    }
+    case Stage::Mat:
+      if (rebuild) buildMatLayers(sc, domains, tolerance);
+      if (rebuild || s_.hovered != built_disc_id_ || s_.pointer != built_disc_pointer_) {
+        // A branch point's disc needs no pointer (hovered in the inspector's list too).
+        const Vec2 at = s_.pointer ? *s_.pointer : Vec2{0.0};
+        const bool point = s_.hovered.kind == PickId::Kind::BranchPoint;
+        buildDiscLayer(sc, s_.pointer || point ? discAt(domains, s_.hovered, at, tolerance) : std::nullopt,
+                       tolerance);
+        built_disc_id_ = s_.hovered;
+        built_disc_pointer_ = s_.pointer;
+      }
+      break;
+    case Stage::Regions:
+      if (rebuild) buildRegionLayers(sc, domains, tolerance);
+      break;
+  }
+  return rebuild;
 }
 
 std::string Viewer::render() {

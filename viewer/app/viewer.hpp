@@ -10,6 +10,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <matmesh/shape.hpp>
 #include <memory>
 #include <optional>
@@ -17,11 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "app/mat_worker.hpp"
 #include "app/recent_files.hpp"
 #include "render/renderer.hpp"
 #include "scene/camera.hpp"
 #include "scene/draw_tool.hpp"
 #include "scene/scene.hpp"
+#include "scene/stage.hpp"
 
 namespace matmesh::viewer {
 
@@ -31,6 +34,9 @@ struct ViewerConfig {
   float ui_scale = 1.0f;                   // logical to framebuffer pixels (HiDPI content scale)
   std::string recent_file;                 // where recent files are kept ("" in memory only)
   std::string assets_dir;                  // samples for the Samples menu ("" none)
+  Stage stage = Stage::Shape;              // the stage shown first
+  double offset = -1.0;                    // the first offset distance h; < 0: a third of the largest radius
+  std::function<void()> wake;              // called from the worker thread when a medial axis is ready
 };
 
 enum class Mode { View, Draw };
@@ -71,6 +77,29 @@ struct ViewerState {
   bool show_grid = false;     // also outside draw mode
 
   double curve_tolerance = 0.0;  // relative to the diagonal; set from approximate.hpp's default
+
+  // The medial axis stages. The axis is computed on the worker thread when a stage needs it; until a
+  // newer one arrives the last one stays on show.
+  Stage stage = Stage::Shape;
+  double threshold_angle_deg = MatParams{}.threshold_angle_deg;
+  std::optional<MatResult> mat;     // the axis on show
+  std::uint64_t mat_serial = 0;     // changes with `mat` (the stage layers' dirty flag)
+  bool mat_busy = false;            // a computation waits or runs
+  std::string mat_error;            // the engine's error for the axis on show, until dismissed
+  std::vector<OffsetEvent> events;  // the offset stages of all domains, by h
+  double largest_radius = 0.0;
+  double offset_h = -1.0;   // the offset distance; < 0 until an axis arrives
+  bool playing = false;     // h advances every frame
+  float play_speed = 1.0f;  // the largest radius in 240 frames at speed 1
+  int contours = 0;         // offset contours at offset_h
+  int hovered_event = -1;   // index into events under the pointer in the event list
+  std::string mat_svg_path, mat_json_path, offsets_svg_path;  // where the exports write
+
+  /// The domains of the axis on show, none without one.
+  const std::vector<MatDomain>& domains() const {
+    static const std::vector<MatDomain> none;
+    return mat ? mat->domains : none;
+  }
 
   RecentFiles recent;
   std::vector<std::string> samples;
@@ -114,6 +143,19 @@ class Viewer {
   /// Draw mode on a new drawing, or on the current shape (curves approximated to arcs first).
   void startDrawing(bool from_current_shape);
   void setMode(Mode mode);
+  void setStage(Stage stage);
+  /// Moves h to the previous or next offset stage's distance.
+  void stepEvent(bool forward);
+  /// Plays the grass-fire from h (from 0 when h is at the end), or pauses it.
+  void togglePlay();
+  /// The medial axis as `matmesh mat` writes it (io::matToSvg / io::matToJson), by the extension.
+  bool exportMedialAxis(const std::string& path);
+  /// The shape and its offset contours at the current h as an SVG picture.
+  bool exportOffsets(const std::string& path);
+  /// Blocks until the medial axis worker is idle (headless frames wait so pictures are reproducible).
+  void waitForMedialAxis() { worker_.wait(); }
+  /// Frames should come without waiting for input: playing, or a medial axis on its way.
+  bool animating() const { return s_.playing || s_.mat_busy; }
   void post(Message::Level level, std::string text);
 
   /// Names given in config.hidden_layers that matched no layer so far.
@@ -131,12 +173,24 @@ class Viewer {
   void canvasInput();
   void shortcuts();
   void updateScene();
+  /// Rebuilds the current stage's layers when their inputs changed; true when they were rebuilt.
+  bool updateStageLayers(bool rebuild, double tolerance);
+  /// Shows a finished medial axis of the current document.
+  void takeMedialAxis();
+  /// Asks the worker for the axis when the stage needs one and the document or a parameter changed.
+  void requestMedialAxis();
+  /// Playback: h moves one step per frame.
+  void advancePlayback();
   void fitNow();
   double pickRadiusPx() const { return 6.0 * s_.config.ui_scale; }
   double gridSpacing() const;
 
   ViewerState s_;
   std::unique_ptr<Renderer> renderer_;
+  MatWorker worker_;
+  // What the worker was last asked for.
+  std::uint64_t asked_revision_ = 0;
+  double asked_tolerance_ = -1.0, asked_angle_ = -1.0;
   std::set<std::string> pending_hidden_;
   std::optional<std::string> screenshot_request_;
   bool fit_pending_ = true;
@@ -152,6 +206,12 @@ class Viewer {
   double built_grid_spacing_ = 0.0;
   bool built_grid_shown_ = false;
   Mode built_mode_ = Mode::View;
+  Stage built_stage_ = Stage::Shape;
+  std::uint64_t built_mat_ = 0;
+  double built_h_ = -1.0;
+  int built_event_ = -1;
+  PickId built_disc_id_;
+  std::optional<Vec2> built_disc_pointer_;
   PickId canvas_hover_;  // what the pointer was over on the canvas last frame
   // Pointer gestures on the canvas.
   int drag_button_ = -1;  // button pressed on the canvas, -1 none

@@ -1,7 +1,7 @@
 // matmesh-viewer-headless: `matmesh-viewer --headless --screenshot OUT.png [--size WxH] [--stage S]
-// INPUT` renders the viewer's picture with OSMesa and no window system (matmesh-viewer execs this
-// binary for --headless; see app/main_window.cpp for why there are two). Exit codes as the CLI's:
-// 0 written, 1 bad input (one line "error: FILE: what, where") or a failed render, 2 bad usage.
+// [--offset H] INPUT` renders the viewer's picture with OSMesa and no window system (matmesh-viewer execs
+// this binary for --headless; see app/main_window.cpp for why there are two). Exit codes as the CLI's: 0
+// written, 1 bad input (one line "error: FILE: what, where") or a failed render, 2 bad usage.
 #include <cstdlib>
 #include <iostream>
 #include <matmesh/io.hpp>
@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   shot_options.frames = o.frames;
   shot_options.panels = o.panels;
   shot_options.hidden_layers = o.hidden;
+  shot_options.stage = parseStage(o.stage).value_or(Stage::Shape);  // CLI11 checked the name
+  shot_options.offset = o.offset;
   shot_options.assets_dir = MATMESH_ASSETS_DIR;
   if (const char* assets = std::getenv("MATMESH_ASSETS"); assets && *assets) shot_options.assets_dir = assets;
   if (shot_options.input.empty()) {

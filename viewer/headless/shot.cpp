@@ -23,6 +23,8 @@ Shot renderShot(const ShotOptions& o) {
   config.panels = o.panels;
   config.hidden_layers = o.hidden_layers;
   config.assets_dir = o.assets_dir;
+  config.stage = o.stage;
+  config.offset = o.offset;
   Viewer viewer(config);
   if (!o.input.empty()) {
     if (!viewer.open(o.input)) throw io::Error(viewer.state().load_error);
@@ -35,6 +37,7 @@ Shot renderShot(const ShotOptions& o) {
   double later_ms = 0.0;
   const int frames = o.script.empty() ? o.frames : std::max(o.frames, int(o.script.size()) + 3);
   for (int frame = 0; frame < frames; ++frame) {
+    if (frame > 0) viewer.waitForMedialAxis();
     const auto t0 = std::chrono::steady_clock::now();
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = {float(o.width), float(o.height)};
@@ -75,6 +78,10 @@ Shot renderShot(const ShotOptions& o) {
   shot.selected = s.selected;
   shot.draft = s.tool.draft();
   shot.check = s.check;
+  if (s.mat) shot.domains = s.mat->domains;
+  shot.mat_error = s.mat_error;
+  shot.offset_h = s.offset_h;
+  shot.contours = s.contours;
   shot.unknown_layers.assign(viewer.pendingHiddenLayers().begin(), viewer.pendingHiddenLayers().end());
   return shot;
 }

@@ -10,7 +10,9 @@
 #include "render/image.hpp"
 #include "scene/camera.hpp"
 #include "scene/draft.hpp"
+#include "scene/mat_domain.hpp"
 #include "scene/scene.hpp"
+#include "scene/stage.hpp"
 
 namespace matmesh::viewer {
 
@@ -35,6 +37,8 @@ struct ShotOptions {
                                            //   frame lays out the panels); two frames with the last
                                            //   pointer and no buttons follow before the capture
   bool draw_mode = false;                  // start in draw mode on a new drawing
+  Stage stage = Stage::Shape;              // the stage shown
+  double offset = -1.0;                    // h of the offsets stage; < 0: a third of the largest radius
 };
 
 struct Shot {
@@ -48,10 +52,15 @@ struct Shot {
   PickId hovered, selected;
   Draft draft;
   DraftCheck check;
+  std::vector<MatDomain> domains;  // the medial axis on show (empty in the shape stage)
+  std::string mat_error;
+  double offset_h = -1.0;
+  int contours = 0;
 };
 
-/// Renders `frames` frames and captures the last. Throws io::Error when the input does not load (its
-/// message is the reader's), std::runtime_error when OSMesa or a shader fails.
+/// Renders `frames` frames and captures the last. Before every frame it waits for the medial axis
+/// worker, so the stages' pictures do not depend on the machine's speed. Throws io::Error when the input does
+/// not load (its message is the reader's), std::runtime_error when OSMesa or a shader fails.
 Shot renderShot(const ShotOptions& options);
 
 }  // namespace matmesh::viewer

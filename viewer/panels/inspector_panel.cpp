@@ -1,12 +1,15 @@
 // The Inspector section: a summary of the regions, the hovered (else the selected) boundary element
-// with its ids, kind, end points and, for arcs, centre, radius and sweep; and the list of every element,
-// where hovering a row highlights the element in the canvas (ImGui's Metrics window does the same).
+// with its ids, kind, end points and, for arcs, centre, radius and sweep, or medial axis item (MA
+// branch or Voronoi edge, branch point, Voronoi region) with its ids, radius and the MAT elements
+// involved; and the list of every element, where hovering a row highlights the element in the canvas
+// (ImGui's Metrics window does the same).
 #include <imgui.h>
 
 #include <string>
 
 #include "app/viewer.hpp"
 #include "panels/panels.hpp"
+#include "scene/mat_domain.hpp"
 #include "scene/shape_layers.hpp"
 
 namespace matmesh::viewer {
@@ -48,6 +51,53 @@ void describe(const Element& e, const PickId& id) {
   ImGui::Text("length   %.6g", length(e));
 }
 
+std::string ids(const std::vector<int>& v) {
+  std::string out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ' ';
+    out += std::to_string(v[i]);
+  }
+  return out;
+}
+
+void describeElements(const MedialAxis& m, const std::vector<int>& elements) {
+  for (int e : elements) {
+    const MatElement& el = m.elements[size_t(e)];
+    static const char* kinds[] = {"line", "arc", "reflex vertex"};
+    ImGui::BulletText("element %d: %s, %s, element %d", e, kinds[int(el.kind)], loopName(el.loop).c_str(),
+                      el.element + 1);
+  }
+}
+
+// Medial axis items, by the indices of the domain's MedialAxis (what `matmesh mat` writes).
+bool describeMat(const std::vector<MatDomain>& domains, const PickId& id) {
+  const MedialAxis* m = findAxis(domains, id);
+  if (!m) return false;
+  if (const MaBranch* b = findBranch(domains, id)) {
+    ImGui::Text("%s %d of region %d", b->voronoi_edge ? "Voronoi edge" : "MA branch", id.index,
+                id.region + 1);
+    ImGui::Text("S(e%d, e%d), a %s", b->element_a, b->element_b, kindName(b->curve.kind));
+    ImGui::Text("radius   %.6g at branch point %d .. %.6g at %d", b->radiusAt(0), b->start, b->radiusAt(1),
+                b->end);
+    describeElements(*m, {b->element_a, b->element_b});
+    return true;
+  }
+  if (const BranchPoint* p = findBranchPoint(domains, id)) {
+    ImGui::Text("%s branch point %d of region %d", kindName(p->kind), id.index, id.region + 1);
+    point("position", p->position);
+    ImGui::TextWrapped("radius   %.6g (the offset distance of its event)", p->h);
+    ImGui::Text("branches %s", ids(p->branches).c_str());
+    describeElements(*m, p->elements);
+    return true;
+  }
+  if (const VoronoiRegion* r = findVoronoiRegion(domains, id)) {
+    ImGui::TextWrapped("Voronoi region %d of region %d: the points nearest to", id.index, id.region + 1);
+    describeElements(*m, {r->element});
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void inspectorPanel(Viewer& v) {
@@ -67,11 +117,16 @@ void inspectorPanel(Viewer& v) {
 
   const PickId shown = s.hovered ? s.hovered : s.selected;
   ImGui::Separator();
+  const std::vector<MatDomain>& domains = s.domains();
   if (const Element* e = findElement(regions, shown)) {
     ImGui::TextDisabled("%s", s.hovered ? "under the pointer" : "selected (Esc clears)");
     describe(*e, shown);
+  } else if (findAxis(domains, shown)) {
+    ImGui::TextDisabled("%s", s.hovered ? "under the pointer" : "selected (Esc clears)");
+    describeMat(domains, shown);
   } else {
-    ImGui::TextDisabled("hover or click a boundary element");
+    ImGui::TextDisabled(needsMedialAxis(s.stage) ? "hover or click an element, branch, branch point or region"
+                                                 : "hover or click a boundary element");
   }
   ImGui::Separator();
 

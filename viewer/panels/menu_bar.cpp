@@ -1,4 +1,4 @@
-// The main menu bar: File (open, samples, recent, save, export), View, Draw and Help.
+// The main menu bar: File (open, samples, recent, save, export), View (and the stage), Draw and Help.
 #include <imgui.h>
 
 #include <filesystem>
@@ -29,6 +29,13 @@ float menuBar(Viewer& v) {
     ImGui::Separator();
     if (ImGui::MenuItem("Save as JSON", "Ctrl+S", false, !s.doc.regions.empty())) v.saveJson(s.save_path);
     if (ImGui::MenuItem("Export PNG", "P")) v.requestScreenshot(s.screenshot_path);
+    const bool axis = s.mat && s.mat->error.empty();
+    if (ImGui::MenuItem("Export medial axis as SVG", nullptr, false, axis))
+      v.exportMedialAxis(s.mat_svg_path);
+    if (ImGui::MenuItem("Export medial axis as JSON", nullptr, false, axis))
+      v.exportMedialAxis(s.mat_json_path);
+    if (ImGui::MenuItem("Export offset contours at h as SVG", nullptr, false, s.mat.has_value()))
+      v.exportOffsets(s.offsets_svg_path);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quit = true;
     ImGui::EndMenu();
@@ -39,6 +46,11 @@ float menuBar(Viewer& v) {
     if (ImGui::MenuItem("Zoom out", "-")) s.camera.zoomAbout(s.canvas.center(), 1.0 / 1.25);
     ImGui::MenuItem("Panels", "Tab", &s.show_panels);
     ImGui::MenuItem("Grid", nullptr, &s.show_grid);
+    ImGui::Separator();
+    const char* labels[] = {"Shape", "Offsets", "Medial axis", "Regions"};
+    const char* keys[] = {"1", "2", "3", "4"};
+    for (Stage st : kAllStages)
+      if (ImGui::MenuItem(labels[int(st)], keys[int(st)], s.stage == st)) v.setStage(st);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Draw")) {

@@ -1,7 +1,7 @@
 // The Dear ImGui panels, one a file (Tracy's TracyView_*.cpp): each is a function of the viewer's state
-// that draws itself and calls the viewer's commands. The side panel stacks File, Layers, Inspector and
-// Draw as collapsing sections; the menu bar, the status bar, the help window and the message banner
-// stand alone. A stage that joins later (offsets, medial axis, regions) adds its own panel file here.
+// that draws itself and calls the viewer's commands. The side panel stacks File, Stage, Offsets,
+// Inspector, Layers and Draw as collapsing sections; the menu bar, the status bar, the help window and
+// the message banner stand alone. A stage adds its own panel file here.
 #pragma once
 
 namespace matmesh::viewer {
@@ -17,14 +17,20 @@ float statusBar(Viewer& v);
 void filePanel(Viewer& v);
 /// Layers section: visibility, colour and width per layer, grouped by stage.
 void layersPanel(Viewer& v);
-/// Inspector section: the hovered or selected boundary element, and a list of all elements whose
-/// rows highlight in the canvas when hovered.
+/// Inspector section: the hovered or selected boundary element, MA branch, branch point or Voronoi
+/// region, and a list of all elements whose rows highlight in the canvas when hovered.
 void inspectorPanel(Viewer& v);
 /// Draw section: the draw mode's tools and the validator's verdict.
 void drawPanel(Viewer& v);
+/// Stage section: the stage shown, the medial axis parameters, its busy indicator and timing, the
+/// legend of the mat stage.
+void stagePanel(Viewer& v);
+/// Offsets section (offsets stage): the offset distance, playback, events.
+void offsetsPanel(Viewer& v);
 /// The shortcuts window (F1).
 void helpPanel(Viewer& v);
-/// Messages over the canvas: the reader's error for a file that failed, the validator's for a drawing.
+/// Messages over the canvas: the reader's error for a file that failed, the medial axis engine's, the
+/// validator's for a drawing.
 void messageBanner(Viewer& v);
 
 }  // namespace matmesh::viewer

@@ -1,4 +1,5 @@
-// The status line: pointer coordinates in world units, zoom, what is shown, frame time, last message.
+// The status line: pointer coordinates in world units, zoom, what is shown, frame time, whether the
+// medial axis is being computed, last message (which says how long the last axis took).
 #include <imgui.h>
 
 #include "app/viewer.hpp"
@@ -28,6 +29,10 @@ float statusBar(Viewer& v) {
                 s.doc.name.empty() ? "(nothing open)" : s.doc.name.c_str());
     ImGui::SameLine(0, 24);
     ImGui::Text("%.1f ms", s.frame_ms);
+    if (s.mat_busy) {
+      ImGui::SameLine(0, 24);
+      ImGui::TextColored({1.0f, 0.8f, 0.3f, 1.0f}, "computing the medial axis...");
+    }
     if (!s.message.text.empty()) {
       ImGui::SameLine(0, 24);
       const ImVec4 color = s.message.level == Message::Level::Error     ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)

@@ -20,6 +20,27 @@ void bindAttribute(GLuint vao, GLuint vbo, GLint components, GLuint divisor) {
   glVertexAttribDivisor(0, divisor);
 }
 
+// A line segment instance: its two end points and their colours (line.vert.glsl's attributes).
+struct SegmentInstance {
+  glm::vec4 ends;
+  glm::vec4 color0, color1;
+};
+
+void bindSegmentAttributes(GLuint vao, GLuint vbo) {
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  for (GLuint i = 0; i < 3; ++i) {
+    glEnableVertexAttribArray(i);
+    glVertexAttribPointer(i, 4, GL_FLOAT, GL_FALSE, GLsizei(sizeof(SegmentInstance)),
+                          reinterpret_cast<const void*>(i * sizeof(glm::vec4)));
+    glVertexAttribDivisor(i, 1);
+  }
+}
+
+glm::vec4 rgba(Color c) { return {c.r, c.g, c.b, c.a}; }
+
+Color times(Color a, Color b) { return {a.r * b.r, a.g * b.g, a.b * b.b, a.a * b.a}; }
+
 void setColor(Program& p, const char* name, Color c) { glUniform4f(p.uniform(name), c.r, c.g, c.b, c.a); }
 
 }  // namespace
@@ -40,7 +61,7 @@ void Renderer::upload(const Layer& layer, Buffers& b) {
   if (!b.vao[0]) {
     glGenVertexArrays(3, b.vao);
     glGenBuffers(3, b.vbo);
-    bindAttribute(b.vao[0], b.vbo[0], 4, 1);
+    bindSegmentAttributes(b.vao[0], b.vbo[0]);
     bindAttribute(b.vao[1], b.vbo[1], 2, 1);
     bindAttribute(b.vao[2], b.vbo[2], 2, 0);
   }
@@ -48,30 +69,48 @@ void Renderer::upload(const Layer& layer, Buffers& b) {
   b.origin = bounds.empty() ? Vec2{0.0} : 0.5 * (bounds.min + bounds.max);
   auto local = [&](Vec2 p) { return glm::vec2(p - b.origin); };
 
-  std::vector<glm::vec4> segments;
+  std::vector<SegmentInstance> segments;
   for (const Polyline& pl : layer.lines) {
     const size_t n = pl.points.size();
-    if (n == 1) segments.emplace_back(local(pl.points[0]), local(pl.points[0]));  // a dot
-    for (size_t i = 0; i + 1 < n; ++i) segments.emplace_back(local(pl.points[i]), local(pl.points[i + 1]));
-    if (pl.closed && n > 2) segments.emplace_back(local(pl.points[n - 1]), local(pl.points[0]));
+    const bool colored = pl.colors.size() == n;
+    auto add = [&](size_t i, size_t j) {
+      const glm::vec4 white{1.0f};
+      segments.push_back({{local(pl.points[i]), local(pl.points[j])},
+                          colored ? rgba(pl.colors[i]) : white,
+                          colored ? rgba(pl.colors[j]) : white});
+    };
+    if (n == 1) add(0, 0);  // a dot
+    for (size_t i = 0; i + 1 < n; ++i) add(i, i + 1);
+    if (pl.closed && n > 2) add(n - 1, 0);
   }
   std::vector<glm::vec2> markers;
   for (const Marker& m : layer.markers) markers.push_back(local(m.position));
   std::vector<glm::vec2> fill;
   b.ring_first.clear();
   b.ring_count.clear();
-  for (const auto& ring : layer.fill_rings) {
+  b.ring_color.clear();
+  std::vector<Box> ring_bounds;
+  const bool separate = layer.ring_colors.size() == layer.fill_rings.size();
+  for (size_t r = 0; r < layer.fill_rings.size(); ++r) {
+    const auto& ring = layer.fill_rings[r];
     if (ring.size() < 3) continue;
     b.ring_first.push_back(GLint(fill.size()));
     b.ring_count.push_back(GLsizei(ring.size()));
-    for (Vec2 p : ring) fill.push_back(local(p));
+    Box rb;
+    for (Vec2 p : ring) {
+      fill.push_back(local(p));
+      rb.add(p);
+    }
+    if (separate) {
+      b.ring_color.push_back(layer.ring_colors[r]);
+      ring_bounds.push_back(rb);
+    }
   }
   b.cover_first = GLint(fill.size());
-  if (!b.ring_first.empty()) {
-    for (Vec2 p :
-         {bounds.min, Vec2{bounds.max.x, bounds.min.y}, bounds.max, Vec2{bounds.min.x, bounds.max.y}})
-      fill.push_back(local(p));
-  }
+  // One cover quad for the whole layer, or one per ring when each ring has its own colour.
+  if (!separate && !b.ring_first.empty()) ring_bounds.push_back(bounds);
+  for (const Box& c : ring_bounds)
+    for (Vec2 p : {c.min, Vec2{c.max.x, c.min.y}, c.max, Vec2{c.min.x, c.max.y}}) fill.push_back(local(p));
   auto send = [](GLuint vbo, const auto& data) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(data[0])), data.data(), GL_STATIC_DRAW);
@@ -117,16 +156,27 @@ void Renderer::draw(const Scene& scene, const Camera& camera, Color background, 
       setView(fill_, b, camera);
       glBindVertexArray(b.vao[2]);
       glEnable(GL_STENCIL_TEST);
-      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      glStencilFunc(GL_ALWAYS, 0, 0xFF);
-      glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
-      glMultiDrawArrays(GL_TRIANGLE_FAN, b.ring_first.data(), b.ring_count.data(),
-                        GLsizei(b.ring_first.size()));
-      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      glStencilFunc(GL_NOTEQUAL, 0, 0xFF);
-      glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);  // leaves the stencil clear for the next layer
-      setColor(fill_, "u_color", s.color);
-      glDrawArrays(GL_TRIANGLE_FAN, b.cover_first, 4);
+      // Stencil pass (flip under every fan), then a cover pass that paints where the stencil is odd
+      // and clears it again, leaving the stencil clear for the next ring or layer.
+      auto fillPass = [&](const GLint* first, const GLsizei* count, GLsizei rings, GLint cover, Color c) {
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glStencilFunc(GL_ALWAYS, 0, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+        glMultiDrawArrays(GL_TRIANGLE_FAN, first, count, rings);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glStencilFunc(GL_NOTEQUAL, 0, 0xFF);
+        glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
+        setColor(fill_, "u_color", c);
+        glDrawArrays(GL_TRIANGLE_FAN, cover, 4);
+      };
+      if (b.ring_color.empty()) {
+        fillPass(b.ring_first.data(), b.ring_count.data(), GLsizei(b.ring_first.size()), b.cover_first,
+                 s.color);
+      } else {
+        for (size_t r = 0; r < b.ring_first.size(); ++r)
+          fillPass(&b.ring_first[r], &b.ring_count[r], 1, b.cover_first + GLint(4 * r),
+                   times(s.color, b.ring_color[r]));
+      }
       glDisable(GL_STENCIL_TEST);
     }
     if (b.segments > 0) {

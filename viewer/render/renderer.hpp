@@ -1,5 +1,6 @@
-// The OpenGL 3.3 core renderer of a Scene: layers bottom first, each as its fill (stencil even-odd),
-// then its lines (instanced capsule quads, anti-aliased in the fragment shader), then its markers.
+// The OpenGL 3.3 core renderer of a Scene: layers bottom first, each as its fill (stencil even-odd, all
+// rings together or each ring alone in its own colour), then its lines (instanced capsule quads,
+// anti-aliased in the fragment shader, coloured per point), then its markers.
 // Geometry is uploaded once per layer revision, relative to the layer's own origin so float keeps the
 // precision of far-from-zero coordinates; colour, width and visibility are uniforms, so changing them
 // costs nothing. Needs a current GL 3.3 core context for its whole life.
@@ -37,7 +38,8 @@ class Renderer {
     GLsizei markers = 0;
     std::vector<GLint> ring_first;
     std::vector<GLsizei> ring_count;
-    GLint cover_first = 0;  // four vertices of the layer's bounds after the rings
+    std::vector<Color> ring_color;  // per ring, when each ring is filled alone
+    GLint cover_first = 0;          // after the rings: four vertices of the layer's bounds, or of each ring's
   };
   void upload(const Layer& layer, Buffers& b);
   void setView(Program& p, const Buffers& b, const Camera& camera);

@@ -3,6 +3,8 @@
 // tests and the renderer agree on what a layer looks like.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace matmesh::viewer {
@@ -34,6 +36,41 @@ inline constexpr Color kSelection = Color::rgb8(0, 200, 255);
 inline constexpr Color kInvalid = Color::rgb8(240, 60, 50);
 inline constexpr Color kDraft = Color::rgb8(250, 250, 250);
 inline constexpr Color kDraftHandle = Color::rgb8(255, 140, 40);
+// The stages of the medial axis: the burnt region and the offset contours at h, the event under the
+// pointer, branch points by kind (paper Fig. 3), Voronoi edges, region boundaries and the maximal disc.
+inline constexpr Color kBurnt = Color::rgb8(230, 110, 40, 110);
+inline constexpr Color kContours = Color::rgb8(255, 170, 60);
+inline constexpr Color kEvent = kHover;                      // hovered in the event list
+inline constexpr Color kWhite = Color::rgb8(255, 255, 255);  // layers whose items carry their own colours
+inline constexpr Color kInitial = Color::rgb8(170, 110, 255);
+inline constexpr Color kIntermediate = Color::rgb8(255, 90, 170);
+inline constexpr Color kFinal = Color::rgb8(230, 40, 40);
+inline constexpr Color kVoronoiEdges = Color::rgb8(150, 150, 170);
+inline constexpr Color kRegionEdges = Color::rgb8(200, 200, 210, 190);
+inline constexpr Color kDisc = Color::rgb8(255, 255, 255, 200);
 }  // namespace palette
+
+/// The colour of radius r as a fraction u = r / largest radius in [0, 1] (clamped): blue, green, yellow,
+/// red, bright enough everywhere to read on the dark background.
+inline Color radiusColor(double u) {
+  constexpr Color stops[] = {Color::rgb8(50, 130, 255), Color::rgb8(40, 210, 150), Color::rgb8(250, 220, 40),
+                             Color::rgb8(250, 70, 40)};
+  const double x = std::clamp(u, 0.0, 1.0) * 3.0;
+  const int i = std::min(int(x), 2);
+  const float f = float(x - i);
+  const Color a = stops[i], b = stops[i + 1];
+  return {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, 1.0f};
+}
+
+/// A fill colour per boundary element for the Voronoi regions: hues a golden angle apart, so the
+/// regions of neighbouring elements never look alike.
+inline Color regionColor(int element, float alpha = 0.6f) {
+  const double hue = std::fmod(element * 137.508, 360.0) / 60.0;
+  const double s = 0.6, l = 0.55, c = (1 - std::abs(2 * l - 1)) * s;
+  const double x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1)), m = l - c / 2;
+  const int sector = int(hue) % 6;
+  const double rgb[6][3] = {{c, x, 0}, {x, c, 0}, {0, c, x}, {0, x, c}, {x, 0, c}, {c, 0, x}};
+  return {float(rgb[sector][0] + m), float(rgb[sector][1] + m), float(rgb[sector][2] + m), alpha};
+}
 
 }  // namespace matmesh::viewer

@@ -38,7 +38,7 @@ void buildDraftLayers(Scene& scene, const Draft& draft, const DraftCheck& check,
     const DraftLoop& dl = draft.loops[l];
     Layer& target = bad && dl.closed ? invalid : edges;
     for (size_t i = 0; i < dl.edgeCount(); ++i) {
-      Polyline pl{tessellate(dl.edge(i), tolerance), false, {}};
+      Polyline pl{tessellate(dl.edge(i), tolerance), false, {}, {}};
       if (int(l) == check.loop && int(i) == check.edge) {
         problem.lines.push_back(pl);
         problem.markers.push_back({dl.edgeMiddle(i), {}});
@@ -48,7 +48,7 @@ void buildDraftLayers(Scene& scene, const Draft& draft, const DraftCheck& check,
     }
     for (Vec2 p : dl.points) vertices.markers.push_back({p, {}});
     if (!dl.closed && !dl.points.empty() && pointer)
-      next.lines.push_back({{dl.points.back(), *pointer}, false, {}});
+      next.lines.push_back({{dl.points.back(), *pointer}, false, {}, {}});
   }
   if (hovered) {
     const DraftLoop& dl = draft.loops[size_t(hovered.loop)];

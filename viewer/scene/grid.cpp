@@ -31,11 +31,11 @@ void buildGrid(Scene& scene, const Camera& camera, double spacing, bool show) {
   const double x0 = std::floor(v.min.x / spacing), x1 = std::ceil(v.max.x / spacing);
   const double y0 = std::floor(v.min.y / spacing), y1 = std::ceil(v.max.y / spacing);
   for (double i = x0; i <= x1; ++i)
-    grid.lines.push_back({{{i * spacing, v.min.y}, {i * spacing, v.max.y}}, false, {}});
+    grid.lines.push_back({{{i * spacing, v.min.y}, {i * spacing, v.max.y}}, false, {}, {}});
   for (double j = y0; j <= y1; ++j)
-    grid.lines.push_back({{{v.min.x, j * spacing}, {v.max.x, j * spacing}}, false, {}});
-  if (v.min.x <= 0 && v.max.x >= 0) axes.lines.push_back({{{0.0, v.min.y}, {0.0, v.max.y}}, false, {}});
-  if (v.min.y <= 0 && v.max.y >= 0) axes.lines.push_back({{{v.min.x, 0.0}, {v.max.x, 0.0}}, false, {}});
+    grid.lines.push_back({{{v.min.x, j * spacing}, {v.max.x, j * spacing}}, false, {}, {}});
+  if (v.min.x <= 0 && v.max.x >= 0) axes.lines.push_back({{{0.0, v.min.y}, {0.0, v.max.y}}, false, {}, {}});
+  if (v.min.y <= 0 && v.max.y >= 0) axes.lines.push_back({{{v.min.x, 0.0}, {v.max.x, 0.0}}, false, {}, {}});
 }
 
 }  // namespace matmesh::viewer

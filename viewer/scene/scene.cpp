@@ -4,6 +4,27 @@
 #include <algorithm>
 
 namespace matmesh::viewer {
+namespace {
+
+void clearGeometry(Layer& l) {
+  l.lines.clear();
+  l.markers.clear();
+  l.fill_rings.clear();
+  l.ring_colors.clear();
+  l.ring_picks.clear();
+}
+
+// Even-odd inside test of one closed ring (the last point joins the first).
+bool insideRing(const std::vector<Vec2>& ring, Vec2 p) {
+  bool in = false;
+  for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec2 a = ring[i], b = ring[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+  }
+  return in;
+}
+
+}  // namespace
 
 Box Layer::bounds() const {
   Box b;
@@ -28,9 +49,7 @@ Layer& Scene::rebuild(const std::string& name, const std::string& group, LayerZ 
     auto at = std::find_if(layers_.begin(), layers_.end(), [z](const Layer& l) { return l.z > z; });
     layer = &*layers_.insert(at, std::move(fresh));
   }
-  layer->lines.clear();
-  layer->markers.clear();
-  layer->fill_rings.clear();
+  clearGeometry(*layer);
   layer->revision = next_revision_++;
   return *layer;
 }
@@ -38,9 +57,7 @@ Layer& Scene::rebuild(const std::string& name, const std::string& group, LayerZ 
 void Scene::clear(const std::string& name) {
   Layer* layer = find(name);
   if (layer && !layer->empty()) {
-    layer->lines.clear();
-    layer->markers.clear();
-    layer->fill_rings.clear();
+    clearGeometry(*layer);
     layer->revision = next_revision_++;
   }
 }
@@ -74,7 +91,17 @@ std::optional<Hit> Scene::pick(const Camera& camera, Vec2 pixel, double radius_p
       }
     }
     for (const auto& m : layer.markers)
-      if (m.pick) consider(layer, m.pick, distance(w, m.position));
+      // A marker is hit anywhere on its drawn shape, so a branch point wins over the branches ending there.
+      if (m.pick)
+        consider(layer, m.pick,
+                 std::max(0.0, distance(w, m.position) - 0.5 * layer.style.marker_size_px / camera.scale()));
+  }
+  if (best) return best;
+  for (auto it = layers_.rbegin(); it != layers_.rend(); ++it) {
+    if (!it->pickable || !it->style.visible) continue;
+    for (size_t r = 0; r < it->ring_picks.size() && r < it->fill_rings.size(); ++r)
+      if (it->ring_picks[r] && it->fill_rings[r].size() > 2 && insideRing(it->fill_rings[r], w))
+        return Hit{it->ring_picks[r], it->name, 0.0};
   }
   return best;
 }

@@ -20,18 +20,23 @@
 
 namespace matmesh::viewer {
 
-/// What a picked item stands for in the core's results. The medial axis stage adds kinds (MA branch,
-/// branch point, Voronoi region) with their own indices.
+/// What a picked item stands for in the core's results: a boundary element of the document (region,
+/// loop, element), or an item of the medial axis of document region `region` (a domain): an MA branch
+/// or Voronoi edge, a branch point, or a Voronoi region, by its index in that MedialAxis.
 struct PickId {
-  enum class Kind { None, BoundaryElement };
+  enum class Kind { None, BoundaryElement, Branch, BranchPoint, VoronoiRegion };
   Kind kind = Kind::None;
   int region = -1;   // index into the regions of the document
   int loop = -1;     // 0 the outer loop, k > 0 holes[k - 1] (validate.hpp's numbering)
   int element = -1;  // index into the loop's elements
+  int index = -1;    // medial axis items: index into branches, branch_points or regions
 
   static PickId boundaryElement(int region, int loop, int element) {
-    return {Kind::BoundaryElement, region, loop, element};
+    return {Kind::BoundaryElement, region, loop, element, -1};
   }
+  static PickId branch(int domain, int b) { return {Kind::Branch, domain, -1, -1, b}; }
+  static PickId branchPoint(int domain, int p) { return {Kind::BranchPoint, domain, -1, -1, p}; }
+  static PickId voronoiRegion(int domain, int r) { return {Kind::VoronoiRegion, domain, -1, -1, r}; }
   explicit operator bool() const { return kind != Kind::None; }
   bool operator==(const PickId&) const = default;
 };
@@ -40,6 +45,7 @@ struct Polyline {
   std::vector<Vec2> points;
   bool closed = false;  // joins the last point back to the first
   PickId pick;
+  std::vector<Color> colors;  // one per point, times the layer's colour, blended along segments; empty: white
 };
 
 struct Marker {
@@ -57,16 +63,39 @@ struct LayerStyle {
   bool visible = true;
 };
 
+inline LayerStyle lineStyle(Color c, float width) {
+  LayerStyle s;
+  s.color = c;
+  s.line_width_px = width;
+  return s;
+}
+
+inline LayerStyle markerStyle(Color c, MarkerShape shape, float size) {
+  LayerStyle s;
+  s.color = c;
+  s.marker = shape;
+  s.marker_size_px = size;
+  return s;
+}
+
 /// Draw order of layers, bottom first: fills under boundaries under markers under overlays.
 enum class LayerZ : int {
   Grid = 0,
   Fill = 10,
+  Regions = 12,
+  Burnt = 14,
   Boundary = 20,
+  MatEdges = 22,
+  Contours = 25,
+  MaBranches = 27,
   Approximation = 30,
   Ends = 40,
+  BranchPoints = 45,
   Draft = 50,
   Problem = 60,
+  Disc = 65,
   Selection = 70,
+  Event = 75,
   Hover = 80
 };
 
@@ -79,6 +108,8 @@ struct Layer {
   std::vector<Polyline> lines;
   std::vector<Marker> markers;
   std::vector<std::vector<Vec2>> fill_rings;  // filled together by the even-odd rule (holes subtract)
+  std::vector<Color> ring_colors;  // one per ring: each ring filled alone in its colour (times the layer's)
+  std::vector<PickId> ring_picks;  // one per ring when the rings answer `pick` (inside counts as a hit)
   std::uint64_t revision = 0;
 
   bool empty() const { return lines.empty() && markers.empty() && fill_rings.empty(); }
@@ -107,8 +138,10 @@ class Scene {
   const std::list<Layer>& layers() const { return layers_; }
   std::list<Layer>& layers() { return layers_; }
 
-  /// The nearest item of a visible pickable layer within `radius_px` of `pixel`; on equal distance the
-  /// topmost layer wins. Brute force over segments: fine for the interactive sizes of shapes.
+  /// The nearest item of a visible pickable layer within `radius_px` of `pixel` (a marker's distance
+  /// counted from the edge of its drawn shape); on equal distance the topmost layer wins. A pickable ring
+  /// containing the pixel answers only when no line or marker is near (a region under its own boundary).
+  /// Brute force: fine for the interactive sizes of shapes.
   std::optional<Hit> pick(const Camera& camera, Vec2 pixel, double radius_px) const;
 
  private:

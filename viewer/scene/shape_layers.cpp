@@ -17,21 +17,6 @@ const Loop* findLoop(const std::vector<Shape>& regions, int region, int loop) {
   return &s.holes[size_t(loop - 1)];
 }
 
-LayerStyle lineStyle(Color c, float width) {
-  LayerStyle s;
-  s.color = c;
-  s.line_width_px = width;
-  return s;
-}
-
-LayerStyle markerStyle(Color c, MarkerShape shape, float size) {
-  LayerStyle s;
-  s.color = c;
-  s.marker = shape;
-  s.marker_size_px = size;
-  return s;
-}
-
 }  // namespace
 
 const Element* findElement(const std::vector<Shape>& regions, const PickId& id) {
@@ -76,7 +61,7 @@ void buildShapeLayers(Scene& scene, const std::vector<Shape>& regions, double to
         ends.markers.push_back({startPoint(e), PickId::boundaryElement(int(r), li, int(ei))});
         if (kindOf(e) == ElementKind::Curve) {
           for (const Element& piece : approximateCurve(std::get<Nurbs>(e), curve_abs)) {
-            approx.lines.push_back({tessellate(piece, tolerance), false, {}});
+            approx.lines.push_back({tessellate(piece, tolerance), false, {}, {}});
             joints.markers.push_back({endPoint(piece), {}});
           }
         }
@@ -92,19 +77,27 @@ void buildHighlight(Scene& scene, const char* name, const PickId& id) {
   style.color = hover ? palette::kHover : palette::kSelection;
   style.line_width_px = hover ? 5.0f : 4.0f;
   style.marker_size_px = 10.0f;
-  std::vector<Polyline> lines;
+  std::vector<Polyline> lines, outlines;
+  std::vector<Marker> markers;
   if (id) {
-    for (const Layer& l : scene.layers())
-      if (l.pickable)
-        for (const Polyline& pl : l.lines)
-          if (pl.pick == id) lines.push_back(pl);
+    for (const Layer& l : scene.layers()) {
+      if (!l.pickable) continue;
+      for (const Polyline& pl : l.lines)
+        if (pl.pick == id) lines.push_back({pl.points, pl.closed, pl.pick, {}});
+      for (const Marker& m : l.markers)
+        if (m.pick == id) markers.push_back(m);
+      for (size_t r = 0; r < l.ring_picks.size() && r < l.fill_rings.size(); ++r)
+        if (l.ring_picks[r] == id) outlines.push_back({l.fill_rings[r], true, id, {}});
+    }
   }
   Layer& out = scene.rebuild(name, "Overlay", hover ? LayerZ::Hover : LayerZ::Selection, style);
   for (const Polyline& pl : lines) {
     out.markers.push_back({pl.points.front(), {}});
     out.markers.push_back({pl.points.back(), {}});
   }
+  out.markers.insert(out.markers.end(), markers.begin(), markers.end());
   out.lines = std::move(lines);
+  out.lines.insert(out.lines.end(), outlines.begin(), outlines.end());
 }
 
 }  // namespace matmesh::viewer

@@ -35,8 +35,9 @@ const Element* findElement(const std::vector<Shape>& regions, const PickId& id);
 void buildShapeLayers(Scene& scene, const std::vector<Shape>& regions, double tolerance,
                       double curve_tolerance);
 
-/// Rebuilds the overlay `name` (layer::kHover or layer::kSelection) from the polylines the pickable
-/// layers hold for `id`, with markers at the item's two ends; empty when `id` is none.
+/// Rebuilds the overlay `name` (layer::kHover or layer::kSelection) from what the pickable layers hold
+/// for `id`: its polylines (in the overlay's colour, with markers at their two ends), its markers and
+/// the outlines of its rings; empty when `id` is none.
 void buildHighlight(Scene& scene, const char* name, const PickId& id);
 
 }  // namespace matmesh::viewer

@@ -21,6 +21,32 @@ double materialAngle(const MatElement& p, const MatElement& q) {
 
 bool adjacent(const std::vector<MatElement>& el, int a, int b) { return el[a].next == b || el[b].next == a; }
 
+// Whether node n lies in the convex hull of its feet on its elements: the directions to them leave no
+// angular gap wider than π. A convex arc centred at the node has all its points as feet.
+bool amidFeet(const std::vector<MatElement>& el, const DiagramNode& n, double tol) {
+  std::vector<double> angles;
+  auto add = [&](Vec2 q) {
+    if (distance(q, n.x) > tol) angles.push_back(std::atan2(q.y - n.x.y, q.x - n.x.x));
+  };
+  for (int e : n.elements) {
+    const MatElement& a = el[e];
+    if (a.kind == MatElement::Kind::Arc && distance(a.center, n.x) <= 8 * tol) {
+      const double a0 = std::atan2(a.start.y - a.center.y, a.start.x - a.center.x);
+      double sweep = std::atan2(a.end.y - a.center.y, a.end.x - a.center.x) - a0;
+      if (a.ccw && sweep <= 0) sweep += 2 * kPi;
+      if (!a.ccw && sweep >= 0) sweep -= 2 * kPi;
+      for (int k = 0; k <= 8; ++k) add(a.center + a.radius * Vec2{std::cos(a0 + sweep * k / 8), std::sin(a0 + sweep * k / 8)});
+    } else {
+      add(closestPoint(a, n.x));
+    }
+  }
+  if (angles.size() < 2) return false;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * kPi - angles.back();
+  for (size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+  return gap <= kPi + 1e-9;
+}
+
 // The parameter of an interior local minimum of r on (t0, t1), if the branch has one.
 bool interiorMinimum(const Bisector& b, double t0, double t1, double tol, double& tmin) {
   const double lo = std::min(t0, t1), hi = std::max(t0, t1);
@@ -118,26 +144,25 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
     m.branch_points[m.branches[b].end].branches.push_back(b);
   }
 
-  // Kinds of the interior nodes from the radius function on their MA branches (the Voronoi edges at
-  // reflex and flat vertices only carry a front's joint through): all going down from the point is a
-  // local maximum (final), all going up a local minimum (initial), else intermediate. r is quadratic
-  // in the parameter at an extremum, so the probe goes a ten-thousandth into the branch.
+  // Kinds of the interior nodes. A branch point where the offset contour changes topology is a
+  // critical point of the distance to the boundary, which is where the point lies in the convex hull
+  // of its nearest boundary points (its feet): there a contour vanishes (final: r goes up along no MA
+  // branch, a local maximum) or two fronts touch (initial: a saddle). Elsewhere a front element just
+  // shrinks to nothing (intermediate), as a convex arc does at its centre, whose feet are the whole
+  // arc. r is quadratic in the parameter at an extremum, so the probe goes 1e-4 into the branch.
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     if (d.nodes[i].boundary) continue;
     auto& p = m.branch_points[i];
-    int up = 0, down = 0;
+    int up = 0;
     for (int bi : p.branches) {
       const MaBranch& b = m.branches[bi];
       if (b.voronoi_edge) continue;
       const double s = b.start == static_cast<int>(i) ? 1e-4 : 1 - 1e-4;
-      const double dr = b.radiusAt(s) - p.h;
-      const double eps = 1e-13 * std::max(p.h, tol);
-      up += dr > eps;
-      down += dr < -eps;
+      up += b.radiusAt(s) - p.h > 1e-13 * std::max(p.h, tol);
     }
-    p.kind = down == 0 && up > 0 ? BranchPoint::Kind::Initial
-             : up == 0           ? BranchPoint::Kind::Final
-                                 : BranchPoint::Kind::Intermediate;
+    p.kind = !amidFeet(el, d.nodes[i], tol) ? BranchPoint::Kind::Intermediate
+             : up == 0                      ? BranchPoint::Kind::Final
+                                            : BranchPoint::Kind::Initial;
   }
 
   // Offset stages: the distinct h of initial, intermediate and final branch points.

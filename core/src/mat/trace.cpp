@@ -59,6 +59,11 @@ Box elementBox(const MatElement& e) {
   return b;
 }
 
+// Pieces of a branch searched for its end are this fraction of the radius long: shorter pieces query
+// tighter discs but more of them (measured on random stars of 1e3 to 2e4 vertices, 0.25 to 2: 1 is
+// fastest, 0.25 a third slower).
+constexpr double kPieceFraction = 1.0;
+
 struct Tracer {
   const std::vector<MatElement>& el;
   std::vector<Site> sites;
@@ -351,6 +356,17 @@ struct Tracer {
     return std::min(step(b, t0, c.axis + phi, dir), step(b, t0, c.axis - phi, dir));
   }
 
+  // Squared distance from element g to p, for the cheap test of whether it can meet a disc.
+  double squaredDistance(int g, Vec2 p) const {
+    const MatElement& e = el[g];
+    if (e.kind == MatElement::Kind::Arc) {
+      const double d = distanceTo(e, p);
+      return d * d;
+    }
+    const Vec2 q = e.kind == MatElement::Kind::Line ? closestOnSegment(p, e.start, e.end) : e.center;
+    return dot(p - q, p - q);
+  }
+
   // An upper bound of the length of the curve from t0 to t1: |t1 - t0| on a line; on a conic, where ρ
   // is monotone (between the angles axis + kπ), the radial plus the angular travel, |Δρ| + max ρ |Δθ|.
   static double lengthBound(const MaCurve& c, double t0, double t1) {
@@ -508,17 +524,17 @@ struct Tracer {
         consider(a.center, a.radius, -1, false);
       }
     }
-    // Piece by piece from the start, each about half the radius long (or half the shorter of the mean
-    // element length and 1e-3 of the diagonal, near r = 0), until the pieces searched pass the nearest
+    // Piece by piece from the start, each a fraction of the radius long (of the shorter of the mean
+    // element length and 1e-3 of the diagonal near r = 0), until the pieces searched pass the nearest
     // end found. An element ending the branch on a piece touches one of the piece's discs, and these
-    // all lie in the disc about the piece's start of radius r + 2L (L bounds the piece's length, and
-    // r grows by at most L along it), whose box is queried: the query follows the union of the discs,
-    // which holds no element, instead of its box, which can hold most of a shape.
+    // all lie in one disc about the piece's midpoint, a little wider than the radius there, whose box
+    // is queried: the query follows the union of the discs, which holds no element, instead of its
+    // box, which can hold most of a shape.
     ++trace_count;
     const double min_length = std::min(mean_length, 1e-3 * diag);
     int pieces = 0;
     for (double done = 0.0; done < best && done < s_max; ++pieces) {
-      // Pieces are at least min_length / 2 long where the curve is finite: only a numerical fault
+      // Pieces are at least kPieceFraction min_length long where the curve is finite: only a numerical fault
       // could make them shrink without end.
       if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
                                           std::to_string(left) + " does not advance", x0);
@@ -528,21 +544,26 @@ struct Tracer {
       // material side: the rest of the curve (towards a parabola's or hyperbola's asymptote) is out.
       if (!(r_at <= diag && r_at >= -near())) break;
       const double ra = std::max(r_at, 0.0);
-      const double target = std::max(ra, min_length) / 2;
+      const double target = std::max(ra, min_length) * kPieceFraction;
       double ds = e.bis.curve.kind == MaCurve::Kind::Line ? target : target / std::max(e.bis.curve.rho(ta), 1e-300);
       ds = std::min(ds, s_max - done);
-      double length = lengthBound(e.bis.curve, ta, ta + dir * ds);
-      while (!(length <= 2 * target) && ds > 1e-300) {
+      // Halves of the piece about its midpoint m: a point at arc length ℓ from m has its disc inside
+      // the disc about m of radius r(m) + 2ℓ.
+      double half = 0.0;
+      for (;;) {
+        const double tm = ta + dir * ds / 2;
+        half = std::max(lengthBound(e.bis.curve, ta, tm), lengthBound(e.bis.curve, tm, ta + dir * ds));
+        if (half <= target || !(ds > 1e-300)) break;
         ds /= 2;
-        length = lengthBound(e.bis.curve, ta, ta + dir * ds);
       }
-      const Vec2 pa = e.bis.curve.at(ta);
-      const double radius = ra + 2 * length + near();
+      const double tm = ta + dir * ds / 2;
+      const Vec2 pm = e.bis.curve.at(tm);
+      const double radius = std::max(e.bis.r(e.bis.curve, tm), 0.0) + 2 * half + near();
       Box disc;
-      disc.add(pa - Vec2{radius});
-      disc.add(pa + Vec2{radius});
+      disc.add(pm - Vec2{radius});
+      disc.add(pm + Vec2{radius});
       index.query(disc, [&](int g) {
-        if (tested[g] != trace_count && distanceTo(el[g], pa) <= radius) {
+        if (tested[g] != trace_count && squaredDistance(g, pm) <= radius * radius) {
           tested[g] = trace_count;
           solve(g);
         }
