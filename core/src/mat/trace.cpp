@@ -532,6 +532,10 @@ struct Tracer {
     // box, which can hold most of a shape.
     ++trace_count;
     const double min_length = std::min(mean_length, 1e-3 * diag);
+    // The first pieces are short and double: many branches are short next to their radius (near
+    // nearly co-circular elements), and a piece as long as the radius would test every element
+    // within twice the radius.
+    double grow = min_length / 2;
     int pieces = 0;
     for (double done = 0.0; done < best && done < s_max; ++pieces) {
       // Pieces are at least kPieceFraction min_length long where the curve is finite: only a numerical fault
@@ -544,7 +548,8 @@ struct Tracer {
       // material side: the rest of the curve (towards a parabola's or hyperbola's asymptote) is out.
       if (!(r_at <= diag && r_at >= -near())) break;
       const double ra = std::max(r_at, 0.0);
-      const double target = std::max(ra, min_length) * kPieceFraction;
+      const double target = std::min(std::max(ra, min_length) * kPieceFraction, grow);
+      grow *= 2;
       double ds = e.bis.curve.kind == MaCurve::Kind::Line ? target : target / std::max(e.bis.curve.rho(ta), 1e-300);
       ds = std::min(ds, s_max - done);
       // Halves of the piece about its midpoint m: a point at arc length ℓ from m has its disc inside
