@@ -413,7 +413,14 @@ struct Tracer {
       b.ok = true;
       return b;
     }
-    return mat::bisector(a, c, tol);
+    mat::Bisector b = mat::bisector(a, c, tol);
+    // Sites touching within the tolerance give the normal at their touching point; from a vertex the
+    // elements share, that point is the vertex (a nearly tangent arc would put it a little off).
+    if (vertex && b.ok && b.curve.kind == MaCurve::Kind::Line && b.r.of == RadiusFunction::Of::T &&
+        b.r.constant == 0.0 && b.r.slope == 1.0) {
+      b.curve.origin = *vertex;
+    }
+    return b;
   }
 
   bool equidistantFrom(int e, Vec2 x, double r, double slack) const {
