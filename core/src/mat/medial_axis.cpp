@@ -142,6 +142,11 @@ const char* kindName(BranchPoint::Kind k) {
 
 double MaCurve::rho(double t) const {
   if (kind == Kind::Line) return std::abs(t);
+  // A parabola's denominator den0 (1 ∓ cos) vanishes towards its axis and would lose every digit
+  // there to cancellation: the half-angle forms keep them (a nearly straight arc's bisector runs
+  // close to that direction, its focus far away).
+  if (den1 == -den0) return num / (2 * den0 * std::pow(std::sin(0.5 * (t - axis)), 2));
+  if (den1 == den0) return num / (2 * den0 * std::pow(std::cos(0.5 * (t - axis)), 2));
   return num / (den0 + den1 * std::cos(t - axis));
 }
 
