@@ -8,15 +8,16 @@
 #include <matmesh/mat.hpp>
 
 // The medial axis of a valid region, checked by its own invariants; small regions only, so that a run
-// stays fast. An engine error is allowed (it names the place); an inconsistent axis without one is not.
+// stays fast. An engine error is allowed (it names the place); an axis failing its invariants is not.
 inline void exerciseMedialAxis(const matmesh::Shape& region) {
   const matmesh::Shape s = matmesh::approximateCurves(region, matmesh::kDefaultCurveTolerance);
   size_t n = s.outer.elements.size();
   for (const auto& h : s.holes) n += h.elements.size();
   if (n > 400) return;
   const matmesh::MedialAxis m = matmesh::computeMedialAxis(s);
+  // The engine checks its own invariants and says so: a finding for the fuzzer, not a crash.
+  if (m.error.rfind("inconsistent", 0) == 0) __builtin_trap();
   if (!m.error.empty()) return;
-  if (!matmesh::checkMedialAxis(m).empty()) __builtin_trap();
   double h = 0;
   for (const auto& stage : m.stages) h = std::max(h, stage.h);
   matmesh::offsetContours(m, h / 2);

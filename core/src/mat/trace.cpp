@@ -553,7 +553,12 @@ struct Tracer {
       const double r_at = e.bis.r(e.bis.curve, ta);
       // No empty disc about a point of the shape is wider than its diagonal, and r < 0 is off the
       // material side: the rest of the curve (towards a parabola's or hyperbola's asymptote) is out.
-      if (!(r_at <= diag && r_at >= -near())) break;
+      if (!(r_at <= diag && r_at >= -near())) {
+        // An end found beyond (a conic's parameter wrapping round to a point behind) is not on the
+        // valid part of the branch.
+        if (best > done) best = std::numeric_limits<double>::infinity();
+        break;
+      }
       const double ra = std::max(r_at, 0.0);
       const double target = std::min(std::max(ra, min_length) * kPieceFraction, grow);
       grow *= 2;
@@ -710,7 +715,17 @@ MedialAxis computeMedialAxis(const Shape& input, const MatParams& params) {
   mat::Diagram d;
   for (const auto& n : tracer.nodes) d.nodes.push_back({n.x, n.r, n.order, n.boundary});
   for (const auto& e : tracer.edges) d.edges.push_back(e);
-  return mat::assemble(std::move(elements), d, tol, params);
+  MedialAxis axis = mat::assemble(std::move(elements), d, tol, params);
+  // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
+  if (axis.error.empty()) {
+    const std::vector<std::string> problems = checkMedialAxis(axis);
+    if (!problems.empty()) {
+      MedialAxis bad;
+      bad.error = "inconsistent medial axis: " + problems.front();
+      return bad;
+    }
+  }
+  return axis;
 }
 
 }  // namespace matmesh
