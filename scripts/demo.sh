@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs matmesh on a shipped sample: the viewer when a display is
-# present, otherwise a headless screenshot of the viewer plus the command-line tool's report.
+# Installs what is missing, builds, and runs matmesh on a shipped sample: the command-line tool's report
+# and medial axis (out/demo-mat.json and .svg), then the viewer when a display is present, otherwise
+# headless screenshots of its medial-axis and offset stages.
 #   scripts/demo.sh [SHAPE]        (default: assets/plate.json)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,10 +10,14 @@ bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j2
 ./build/matmesh info "$sample"
+mkdir -p out
+./build/matmesh mat "$sample" -o out/demo-mat.json
+./build/matmesh mat "$sample" -o out/demo-mat.svg
+echo "wrote the medial axis to out/demo-mat.json and out/demo-mat.svg"
 if [[ -n "${DISPLAY:-}" && -x build/matmesh-viewer ]]; then
   exec ./build/matmesh-viewer "$sample"
 elif [[ -x build/matmesh-viewer ]]; then
-  mkdir -p out
-  ./build/matmesh-viewer --headless --screenshot out/demo.png --size 1280x800 "$sample"
-  echo "no display: wrote the viewer's picture to out/demo.png"
+  ./build/matmesh-viewer --headless --screenshot out/demo.png --size 1280x800 --stage mat "$sample"
+  ./build/matmesh-viewer --headless --screenshot out/demo-offsets.png --size 1280x800 --stage offsets "$sample"
+  echo "no display: wrote the viewer's pictures to out/demo.png (medial axis) and out/demo-offsets.png"
 fi
