@@ -172,14 +172,15 @@ struct KindStyle {
 };
 
 constexpr std::array<KindStyle, 5> kKindStyles{{
-    {BranchPoint::Kind::Initial, "initial", "#1b9e77"},
-    {BranchPoint::Kind::Intermediate, "intermediate", "#e6ab02"},
-    {BranchPoint::Kind::Final, "final", "#e7298a"},
+    // The viewer's colours and shapes (viewer/scene/color.hpp): one legend for both.
+    {BranchPoint::Kind::Initial, "initial", "#aa6eff"},
+    {BranchPoint::Kind::Intermediate, "intermediate", "#ff5aaa"},
+    {BranchPoint::Kind::Final, "final", "#e62828"},
     {BranchPoint::Kind::ConvexVertex, "convex vertex", "#000000"},
     {BranchPoint::Kind::BoundaryVertex, "boundary vertex", "none"},
 }};
 
-// A marker of size s centred at c (SVG coordinates, y already flipped): circle, square, diamond,
+// A marker of size s centred at c (SVG coordinates, y already flipped): diamond, square, circle,
 // triangle or ring by kind.
 std::string marker(BranchPoint::Kind k, Vec2 c, double s, double stroke) {
   const KindStyle& st = kKindStyles[static_cast<int>(k)];
@@ -189,13 +190,13 @@ std::string marker(BranchPoint::Kind k, Vec2 c, double s, double stroke) {
                             num(k == BranchPoint::Kind::BoundaryVertex ? 3 * stroke : stroke) + "\"";
   auto pt = [](double x, double y) { return num(x) + "," + num(y); };
   switch (k) {
-    case BranchPoint::Kind::Initial:
+    case BranchPoint::Kind::Final:
     case BranchPoint::Kind::BoundaryVertex:
       return "<circle cx=\"" + num(c.x) + "\" cy=\"" + num(c.y) + "\" r=\"" + num(s) + "\"" + paint + "/>";
     case BranchPoint::Kind::Intermediate:
       return "<rect x=\"" + num(c.x - s) + "\" y=\"" + num(c.y - s) + "\" width=\"" + num(2 * s) +
              "\" height=\"" + num(2 * s) + "\"" + paint + "/>";
-    case BranchPoint::Kind::Final:
+    case BranchPoint::Kind::Initial:
       return "<polygon points=\"" + pt(c.x, c.y - 1.3 * s) + " " + pt(c.x + 1.3 * s, c.y) + " " +
              pt(c.x, c.y + 1.3 * s) + " " + pt(c.x - 1.3 * s, c.y) + "\"" + paint + "/>";
     case BranchPoint::Kind::ConvexVertex:
