@@ -101,12 +101,18 @@ TEST_CASE("pixels: the pointer over an element highlights it and a click selects
   CHECK(colourAt(selected, pointAt(bottom, 0.25), palette::kSelection));
 }
 
-TEST_CASE("draw mode: clicks and a drag through the frame code draw a square with a bent edge") {
+// A 400×400 frame of the draw mode without panels: an empty drawing fitted to 0..100.
+ShotOptions drawModeShot() {
   ShotOptions o;
   o.width = 400;
   o.height = 400;
   o.panels = false;
   o.draw_mode = true;
+  return o;
+}
+
+TEST_CASE("draw mode: clicks and a drag through the frame code draw a square with a bent edge") {
+  ShotOptions o = drawModeShot();
   // The empty drawing fits 0..100 into the canvas; find where world points land with a first shot.
   const Camera cam = renderShot(o).camera;
   auto at = [&](double x, double y) { return cam.worldToPixel({x, y}); };
@@ -150,11 +156,7 @@ TEST_CASE("draw mode: clicks and a drag through the frame code draw a square wit
 }
 
 TEST_CASE("draw mode: a bow tie is drawn red with the validator's message") {
-  ShotOptions o;
-  o.width = 400;
-  o.height = 400;
-  o.panels = false;
-  o.draw_mode = true;
+  ShotOptions o = drawModeShot();
   const Camera cam = renderShot(o).camera;
   for (Vec2 w : {Vec2{20, 20}, Vec2{80, 80}, Vec2{80, 20}, Vec2{20, 80}, Vec2{20, 20}}) {
     clickAt(o.script, cam.worldToPixel(w));
