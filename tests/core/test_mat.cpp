@@ -43,3 +43,26 @@ TEST_CASE("mat: a square has four corner branches meeting in one final point at 
   REQUIRE(m.stages.size() == 1);
   CHECK(m.stages[0].h == doctest::Approx(1.0));
 }
+
+// Tolerances are relative to the diagonal: the same shape scaled by powers of two (exact) has the same
+// axis scaled, from 2^-30 to 2^30 (a mix of units in a solver's degeneracy test once broke it from 2^6
+// up on integer coordinates of 1e6).
+TEST_CASE("mat: a random star scaled by 2^-30 to 2^30 has the same axis, scaled") {
+  std::mt19937 rng(1);
+  std::vector<Vec2> p = test::randomStar(rng, 200, {0, 0}, 0.3, 1.0);
+  for (auto& v : p) v = Vec2{std::round(v.x * 1e6), std::round(v.y * 1e6)};
+  const MedialAxis ref = computeMedialAxis(Shape{test::polygon(p), {}});
+  REQUIRE(problems(ref) == "");
+  for (int e = -30; e <= 30; e += 6) {
+    std::vector<Vec2> q = p;
+    for (auto& v : q) v = std::ldexp(1.0, e) * v;
+    const MedialAxis m = computeMedialAxis(Shape{test::polygon(q), {}});
+    INFO("scale 2^" << e);
+    REQUIRE(problems(m) == "");
+    REQUIRE(m.branch_points.size() == ref.branch_points.size());
+    for (size_t i = 0; i < m.branch_points.size(); ++i) {
+      CHECK(distance(m.branch_points[i].position, std::ldexp(1.0, e) * ref.branch_points[i].position) <=
+            1e-9 * std::ldexp(1.0, e) * 2e6);
+    }
+  }
+}

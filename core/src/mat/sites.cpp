@@ -137,11 +137,11 @@ Lin circleDifference(const Site& i, const Site& j, Vec2 o) {
   return {2 * (ci.x - cj.x), 2 * (ci.y - cj.y), 2 * (i.sigma * i.radius - j.sigma * j.radius), ki - kj};
 }
 
-// Roots of α s² + β s + γ = 0 (a linear equation when α vanishes relative to β).
+// Roots of α s² + β s + γ = 0. The stable form (q = -(β ± √disc)/2, roots q/α and γ/q) stays accurate
+// as α vanishes, the far root running off to infinity, which is dropped: no test of α against β or γ,
+// which carry different units (lengths to different powers) and would depend on the shape's scale.
 int quadraticRoots(double alpha, double beta, double gamma, double roots[2]) {
-  const double scale = std::max({std::abs(alpha), std::abs(beta), std::abs(gamma)});
-  if (scale == 0) return 0;
-  if (std::abs(alpha) <= 1e-13 * scale) {
+  if (alpha == 0) {
     if (beta == 0) return 0;
     roots[0] = -gamma / beta;
     return 1;
@@ -157,9 +157,12 @@ int quadraticRoots(double alpha, double beta, double gamma, double roots[2]) {
     roots[0] = 0;
     return 1;
   }
-  roots[0] = q / alpha;
-  roots[1] = gamma / q;
-  return disc == 0 ? 1 : 2;
+  int n = 0;
+  for (double root : {gamma / q, q / alpha}) {
+    if (std::isfinite(root)) roots[n++] = root;
+    if (disc == 0) break;
+  }
+  return n;
 }
 
 bool pointOnCurve(const Site& p, const Site& s, double tol) {
