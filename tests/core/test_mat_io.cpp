@@ -36,16 +36,6 @@ MedialAxis axisOf(const Shape& s) {
   return m;
 }
 
-// Brute force: the distance from p to the nearest element of the shape.
-double boundaryDistance(const Shape& s, Vec2 p) {
-  double d = std::numeric_limits<double>::infinity();
-  for (const auto& e : s.outer.elements) d = std::min(d, distanceTo(e, p));
-  for (const auto& h : s.holes) {
-    for (const auto& e : h.elements) d = std::min(d, distanceTo(e, p));
-  }
-  return d;
-}
-
 double distanceToPolyline(Vec2 p, const json& samples) {
   double d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i + 1 < samples.size(); ++i) {
@@ -177,7 +167,7 @@ TEST_CASE("mat io: every sample's r is its distance to the boundary, found by br
         CAPTURE(b);
         CAPTURE(p);
         CHECK(c.shape.contains(p));
-        CHECK(std::abs(boundaryDistance(c.shape, p) - s[2].get<double>()) <= 1e-9 * diag);
+        CHECK(std::abs(test::boundaryDistance(c.shape, p) - s[2].get<double>()) <= 1e-9 * diag);
         ++samples;
       }
     }

@@ -20,13 +20,6 @@ using namespace matmesh;
 
 namespace {
 
-double boundaryDistance(const Shape& s, Vec2 p) {
-  double d = std::numeric_limits<double>::infinity();
-  for (int l = 0; l <= static_cast<int>(s.holes.size()); ++l)
-    for (const Element& e : (l == 0 ? s.outer : s.holes[l - 1]).elements) d = std::min(d, distanceTo(e, p));
-  return d;
-}
-
 MedialAxis axisOf(const Shape& s) {
   MedialAxis m = computeMedialAxis(s, {.threshold_angle_deg = 180});
   std::ostringstream os;
@@ -71,7 +64,7 @@ std::string checkContours(const Shape& s, const MedialAxis& m, const std::vector
         os << "contour " << c << ", piece " << i << ": not the kind of its element's offset\n";
       for (int k = 0; k <= 8; ++k) {
         const Vec2 p = pointAt(e, k / 8.0);
-        const double d = boundaryDistance(s, p), de = distanceTo(m.elements[id], p);
+        const double d = test::boundaryDistance(s, p), de = distanceTo(m.elements[id], p);
         if (std::abs(d - h) > 1e-9 * diag || std::abs(de - h) > 1e-9 * diag || !s.contains(p)) {
           os << "contour " << c << ", piece " << i << " at " << k << "/8: (" << p.x << ", " << p.y
              << ") at distance " << d << " (its element " << de << "), h " << h << "\n";
@@ -95,7 +88,7 @@ GridArea gridArea(const Shape& s, double h, double perimeter, int n = 400) {
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       const Vec2 p = b.min + Vec2{(i + 0.5) * cell.x, (j + 0.5) * cell.y};
-      inside += s.contains(p) && boundaryDistance(s, p) > h;
+      inside += s.contains(p) && test::boundaryDistance(s, p) > h;
     }
   }
   return {inside * cell.x * cell.y, 0.5 * perimeter * std::max(cell.x, cell.y)};

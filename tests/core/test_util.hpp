@@ -1,12 +1,25 @@
 // Small builders shared by the core tests.
 #pragma once
 
+#include <matmesh/curves.hpp>
 #include <matmesh/shape.hpp>
+
+#include <limits>
 
 #include <random>
 #include <vector>
 
 namespace matmesh::test {
+
+/// Brute force, the oracle of the medial axis tests: the distance from p to the shape's nearest element.
+inline double boundaryDistance(const Shape& s, Vec2 p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& e : s.outer.elements) d = std::min(d, distanceTo(e, p));
+  for (const auto& h : s.holes) {
+    for (const auto& e : h.elements) d = std::min(d, distanceTo(e, p));
+  }
+  return d;
+}
 
 inline Loop polygon(const std::vector<Vec2>& p) {
   Loop l;

@@ -5,6 +5,8 @@
 // branches, and the Voronoi regions as faces of a half-edge structure (3.4).
 #include "diagram.hpp"
 
+#include <matmesh/curves.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -31,11 +33,8 @@ bool amidFeet(const std::vector<MatElement>& el, const DiagramNode& n, double to
   for (int e : n.elements) {
     const MatElement& a = el[e];
     if (a.kind == MatElement::Kind::Arc && distance(a.center, n.x) <= 8 * tol) {
-      const double a0 = std::atan2(a.start.y - a.center.y, a.start.x - a.center.x);
-      double sweep = std::atan2(a.end.y - a.center.y, a.end.x - a.center.x) - a0;
-      if (a.ccw && sweep <= 0) sweep += 2 * kPi;
-      if (!a.ccw && sweep >= 0) sweep -= 2 * kPi;
-      for (int k = 0; k <= 8; ++k) add(a.center + a.radius * Vec2{std::cos(a0 + sweep * k / 8), std::sin(a0 + sweep * k / 8)});
+      const Arc arc{a.center, a.radius, a.start, a.end, a.ccw};
+      for (int k = 0; k <= 8; ++k) add(arc.at(k / 8.0));
     } else {
       add(closestPoint(a, n.x));
     }
