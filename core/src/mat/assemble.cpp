@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 
 namespace matmesh::mat {
@@ -24,9 +23,10 @@ double materialAngle(const MatElement& p, const MatElement& q) {
 bool adjacent(const std::vector<MatElement>& el, int a, int b) { return el[a].next == b || el[b].next == a; }
 
 // Whether node n lies in the convex hull of its feet on its elements: the directions to them leave no
-// angular gap wider than π. A convex arc centred at the node has all its points as feet.
-bool amidFeet(const std::vector<MatElement>& el, const DiagramNode& n, double tol) {
-  std::vector<double> angles;
+// angular gap wider than π. A convex arc centred at the node has all its points as feet. `angles` is
+// scratch space, reused across nodes.
+bool amidFeet(const std::vector<MatElement>& el, const DiagramNode& n, double tol, std::vector<double>& angles) {
+  angles.clear();
   auto add = [&](Vec2 q) {
     if (distance(q, n.x) > tol) angles.push_back(std::atan2(q.y - n.x.y, q.x - n.x.x));
   };
@@ -49,14 +49,8 @@ bool amidFeet(const std::vector<MatElement>& el, const DiagramNode& n, double to
 // The parameter of an interior local minimum of r on (t0, t1), if the branch has one.
 bool interiorMinimum(const Bisector& b, double t0, double t1, double tol, double& tmin) {
   const double lo = std::min(t0, t1), hi = std::max(t0, t1);
-  std::vector<double> cand;
-  if (b.r.of == RadiusFunction::Of::Hypot) cand.push_back(0.0);
-  if (b.r.of == RadiusFunction::Of::Rho && b.curve.den1 != 0) {
-    const double k0 = std::ceil((lo - b.curve.axis) / kPi), k1 = std::floor((hi - b.curve.axis) / kPi);
-    for (double k = k0; k <= k1; ++k) cand.push_back(b.curve.axis + k * kPi);
-  }
-  for (double t : cand) {
-    if (!(t > lo && t < hi)) continue;
+  auto isMinimum = [&](double t) {
+    if (!(t > lo && t < hi)) return false;
     const double r = b.r(b.curve, t);
     const double d = std::max((hi - lo) * 1e-4, 1e-9);
     if (r < b.r(b.curve, t0) - tol && r < b.r(b.curve, t1) - tol && b.r(b.curve, t - d) >= r &&
@@ -64,13 +58,21 @@ bool interiorMinimum(const Bisector& b, double t0, double t1, double tol, double
       tmin = t;
       return true;
     }
+    return false;
+  };
+  if (b.r.of == RadiusFunction::Of::Hypot) return isMinimum(0.0);
+  if (b.r.of == RadiusFunction::Of::Rho && b.curve.den1 != 0) {
+    const double k0 = std::ceil((lo - b.curve.axis) / kPi), k1 = std::floor((hi - b.curve.axis) / kPi);
+    for (double k = k0; k <= k1; ++k) {
+      if (isMinimum(b.curve.axis + k * kPi)) return true;
+    }
   }
   return false;
 }
 
 }  // namespace
 
-MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double tol, const MatParams& params) {
+MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, const MatParams& params) {
   MedialAxis m;
   m.elements = std::move(elements);
   m.tolerance = tol;
@@ -83,6 +85,8 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
   };
 
   // Branch points: one per node; initial ones are added where branches are split.
+  m.branch_points.reserve(d.nodes.size() + d.edges.size() / 4);
+  m.branches.reserve(d.edges.size() + d.edges.size() / 4);
   std::vector<int> convex_ok(d.nodes.size(), 0);
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     const auto& n = d.nodes[i];
@@ -104,6 +108,7 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
     int left, right;
   };
   std::vector<Piece> sides;
+  sides.reserve(m.branches.capacity());
   auto addBranch = [&](const DiagramEdge& e, int from, int to, double t0, double t1) {
     MaBranch b;
     b.element_a = std::min(e.left, e.right);
@@ -138,6 +143,12 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
       addBranch(e, e.from, e.to, e.t_from, e.t_to);
     }
   }
+  d.edges = {};  // the branches have them (peak memory)
+  {
+    std::vector<int> degree(m.branch_points.size(), 0);
+    for (const auto& b : m.branches) ++degree[b.start], ++degree[b.end];
+    for (size_t i = 0; i < degree.size(); ++i) m.branch_points[i].branches.reserve(degree[i]);
+  }
   for (int b = 0; b < static_cast<int>(m.branches.size()); ++b) {
     m.branch_points[m.branches[b].start].branches.push_back(b);
     m.branch_points[m.branches[b].end].branches.push_back(b);
@@ -149,6 +160,7 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
   // branch, a local maximum) or two fronts touch (initial: a saddle). Elsewhere a front element just
   // shrinks to nothing (intermediate), as a convex arc does at its centre, whose feet are the whole
   // arc. r is quadratic in the parameter at an extremum, so the probe goes 1e-4 into the branch.
+  std::vector<double> angles;
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     if (d.nodes[i].boundary) continue;
     auto& p = m.branch_points[i];
@@ -159,7 +171,7 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
       const double s = b.start == static_cast<int>(i) ? 1e-4 : 1 - 1e-4;
       up += b.radiusAt(s) - p.h > 1e-13 * std::max(p.h, tol);
     }
-    p.kind = !amidFeet(el, d.nodes[i], tol) ? BranchPoint::Kind::Intermediate
+    p.kind = !amidFeet(el, d.nodes[i], tol, angles) ? BranchPoint::Kind::Intermediate
              : up == 0                      ? BranchPoint::Kind::Final
                                             : BranchPoint::Kind::Initial;
   }
@@ -189,6 +201,7 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
     if (n.elements.size() == 3) start_node[n.elements[1]] = end_node[n.elements[1]] = i;
   }
   m.regions.resize(ne);
+  m.half_edges.reserve(ne + 2 * m.branches.size());
   for (int e = 0; e < ne; ++e) {
     if (start_node[e] < 0 || end_node[e] < 0) return fail("element " + std::to_string(e) + " has no end vertex");
     HalfEdge h;
@@ -221,13 +234,34 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
   auto zeroLength = [&](const HalfEdge& h) {
     return h.kind == HalfEdge::Kind::Element && el[h.index].kind == MatElement::Kind::ReflexVertex;
   };
-  std::map<std::pair<int, int>, int> leaving;  // (region, origin point) -> half-edge
-  for (int i = 0; i < static_cast<int>(m.half_edges.size()); ++i) {
-    const auto& h = m.half_edges[i];
-    if (zeroLength(h)) continue;
-    if (!leaving.emplace(std::make_pair(h.region, h.origin), i).second) {
+  // The half-edges leaving each branch point (a few per point), looked up by region.
+  const int nh = static_cast<int>(m.half_edges.size());
+  std::vector<int> first_out(m.branch_points.size() + 1, 0), out_edges(nh);
+  for (const auto& h : m.half_edges) {
+    if (h.origin >= 0) ++first_out[h.origin + 1];
+  }
+  for (size_t p = 1; p < first_out.size(); ++p) first_out[p] += first_out[p - 1];
+  {
+    std::vector<int> fill(first_out.begin(), first_out.end() - 1);
+    for (int i = 0; i < nh; ++i) {
+      if (m.half_edges[i].origin >= 0) out_edges[fill[m.half_edges[i].origin]++] = i;
+    }
+  }
+  const int none = nh;
+  auto leaving = [&](int region, int origin) {
+    if (origin < 0) return none;
+    for (int k = first_out[origin]; k < first_out[origin + 1]; ++k) {
+      const HalfEdge& h = m.half_edges[out_edges[k]];
+      if (h.region == region && !zeroLength(h)) return out_edges[k];
+    }
+    return none;
+  };
+  for (int p = 0; p < static_cast<int>(m.branch_points.size()); ++p) {
+    for (int k = first_out[p]; k < first_out[p + 1]; ++k) {
+      const HalfEdge& h = m.half_edges[out_edges[k]];
+      if (zeroLength(h) || leaving(h.region, p) == out_edges[k]) continue;
       std::ostringstream os;
-      const Vec2 x = m.branch_points[h.origin].position;
+      const Vec2 x = m.branch_points[p].position;
       os << "region of element " << h.region << " leaves branch point (" << x.x << ", " << x.y << ") twice";
       return fail(os.str());
     }
@@ -240,21 +274,21 @@ MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double t
       const int z = m.regions[h.region].half_edge;
       h.next = z;
       m.half_edges[z].prev = i;
-      const auto out = leaving.find({h.region, h.target});
-      if (out == leaving.end()) return fail("region of reflex vertex " + std::to_string(h.region) + " is open");
-      m.half_edges[z].next = out->second;
-      m.half_edges[out->second].prev = z;
+      const int out = leaving(h.region, h.target);
+      if (out == none) return fail("region of reflex vertex " + std::to_string(h.region) + " is open");
+      m.half_edges[z].next = out;
+      m.half_edges[out].prev = z;
       continue;
     }
-    const auto it = leaving.find({h.region, h.target});
-    if (it == leaving.end()) {
+    const int it = leaving(h.region, h.target);
+    if (it == none) {
       std::ostringstream os;
       const Vec2 x = m.branch_points[h.target].position;
       os << "region of element " << h.region << " is open at (" << x.x << ", " << x.y << ")";
       return fail(os.str());
     }
-    h.next = it->second;
-    m.half_edges[it->second].prev = i;
+    h.next = it;
+    m.half_edges[it].prev = i;
   }
   return m;
 }

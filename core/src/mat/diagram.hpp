@@ -50,6 +50,6 @@ struct Diagram {
 /// Branches (split at interior minima of r: initial branch points), branch point kinds from the radius
 /// function, Voronoi edges (at reflex and flat vertices and above-TA convex vertices), offset stages
 /// and the half-edge regions. `tol` is the absolute tolerance of the tracing.
-MedialAxis assemble(std::vector<MatElement> elements, const Diagram& d, double tol, const MatParams& params);
+MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, const MatParams& params);
 
 }  // namespace matmesh::mat

@@ -262,14 +262,14 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
   }
   for (int i = 0; i < nb; ++i) {
     const auto& b = m.branches[i];
-    const std::string name = "branch " + std::to_string(i);
+    auto name = [i] { return "branch " + std::to_string(i); };
     if (!in(b.element_a, ne) || !in(b.element_b, ne) || b.element_a >= b.element_b) {
-      fail(name + ": element indices");
+      fail(name() + ": element indices");
       continue;
     }
     const bool closed = b.start < 0 && b.end < 0;
     if (!closed && (!in(b.start, np) || !in(b.end, np))) {
-      fail(name + ": end point indices");
+      fail(name() + ": end point indices");
       continue;
     }
     for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
@@ -278,7 +278,7 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
       const double da = distanceTo(m.elements[b.element_a], x), db = distanceTo(m.elements[b.element_b], x);
       if (std::abs(da - r) > tol || std::abs(db - r) > tol) {
         std::ostringstream os;
-        os << name << ": at s " << s << " r " << r << " but distances " << da << ", " << db;
+        os << name() << ": at s " << s << " r " << r << " but distances " << da << ", " << db;
         fail(os.str());
         break;
       }
@@ -287,10 +287,10 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
     const auto& ps = m.branch_points[b.start];
     const auto& pe = m.branch_points[b.end];
     if (distance(ps.position, b.pointAt(0)) > tol || std::abs(ps.h - b.radiusAt(0)) > tol) {
-      fail(name + ": does not start at its start point");
+      fail(name() + ": does not start at its start point");
     }
     if (distance(pe.position, b.pointAt(1)) > tol || std::abs(pe.h - b.radiusAt(1)) > tol) {
-      fail(name + ": does not end at its end point");
+      fail(name() + ": does not end at its end point");
     }
   }
   for (size_t i = 1; i < m.stages.size(); ++i) {
@@ -299,19 +299,19 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
   if (static_cast<int>(m.regions.size()) != ne) fail("not one region per element");
   for (int i = 0; i < nh; ++i) {
     const auto& h = m.half_edges[i];
-    const std::string name = "half-edge " + std::to_string(i);
+    auto name = [i] { return "half-edge " + std::to_string(i); };
     if (!in(h.next, nh) || !in(h.prev, nh) || m.half_edges[h.next].prev != i || m.half_edges[h.prev].next != i) {
-      fail(name + ": next/prev");
+      fail(name() + ": next/prev");
       continue;
     }
     if (m.half_edges[h.next].region != h.region || m.half_edges[h.next].origin != h.target) {
-      fail(name + ": next is not in the same region or does not start at its target");
+      fail(name() + ": next is not in the same region or does not start at its target");
     }
     if (h.kind == HalfEdge::Kind::Element) {
-      if (h.twin != -1 || h.index != h.region) fail(name + ": element half-edge of another region or with a twin");
+      if (h.twin != -1 || h.index != h.region) fail(name() + ": element half-edge of another region or with a twin");
     } else if (!in(h.twin, nh) || m.half_edges[h.twin].twin != i || m.half_edges[h.twin].index != h.index ||
                m.half_edges[h.twin].origin != h.target) {
-      fail(name + ": twin");
+      fail(name() + ": twin");
     }
   }
   for (int r = 0; r < static_cast<int>(m.regions.size()); ++r) {

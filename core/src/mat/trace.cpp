@@ -74,7 +74,10 @@ struct Tracer {
   int trace_count = 0;
   std::vector<Node> nodes;
   std::vector<Edge> edges;
-  std::unordered_map<long long, std::vector<int>> grid;
+  // Nodes by position: cells of side 2 near(), so that the nodes within near() of a point lie in the
+  // 2 × 2 cells nearest to it; each cell keeps its nodes as a chain through `next_in_cell`.
+  std::unordered_map<long long, int> grid;
+  std::vector<int> next_in_cell;
   double cell = 1.0;
   // A branch to trace: between elements `right` and `left` of the node (counter-clockwise), looked up
   // again when the job runs, as merging may have re-ordered the node's elements.
@@ -87,7 +90,12 @@ struct Tracer {
 
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
       : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
-        tested(elements.size(), -1), cell(std::max(16 * tolerance, 1e-300)), nodes_of(elements.size()) {
+        tested(elements.size(), -1), cell(std::max(2 * near(), 1e-300)), nodes_of(elements.size()) {
+    // About one boundary vertex and two interior nodes per element, three edges per node.
+    nodes.reserve(3 * elements.size());
+    next_in_cell.reserve(3 * elements.size());
+    edges.reserve(4 * elements.size());
+    grid.reserve(3 * elements.size());
     for (int i = 0; i < static_cast<int>(el.size()); ++i) {
       sites.push_back(mat::siteOf(el[i]));
       mean_length += distance(el[i].start, el[i].end);
@@ -129,13 +137,14 @@ struct Tracer {
   long long key(long long i, long long j) const { return i * 73856093LL ^ j * 19349663LL; }
 
   int findNode(Vec2 x, int except) const {
-    const long long i = static_cast<long long>(std::floor(x.x / cell));
-    const long long j = static_cast<long long>(std::floor(x.y / cell));
-    for (long long di = -1; di <= 1; ++di) {
-      for (long long dj = -1; dj <= 1; ++dj) {
-        const auto it = grid.find(key(i + di, j + dj));
+    // The cells met by the box of half-width near() about x.
+    const long long i0 = static_cast<long long>(std::floor((x.x - near()) / cell));
+    const long long j0 = static_cast<long long>(std::floor((x.y - near()) / cell));
+    for (long long i = i0; i <= i0 + 1; ++i) {
+      for (long long j = j0; j <= j0 + 1; ++j) {
+        const auto it = grid.find(key(i, j));
         if (it == grid.end()) continue;
-        for (int n : it->second) {
+        for (int n = it->second; n >= 0; n = next_in_cell[n]) {
           if (n != except && distance(nodes[n].x, x) <= near()) return n;
         }
       }
@@ -147,7 +156,9 @@ struct Tracer {
     const int id = static_cast<int>(nodes.size());
     const long long i = static_cast<long long>(std::floor(n.x.x / cell));
     const long long j = static_cast<long long>(std::floor(n.x.y / cell));
-    grid[key(i, j)].push_back(id);
+    const auto [it, added] = grid.try_emplace(key(i, j), id);
+    next_in_cell.push_back(added ? -1 : it->second);
+    it->second = id;
     for (int e : n.order) nodes_of[e].push_back(id);
     nodes.push_back(std::move(n));
     return id;
@@ -706,16 +717,20 @@ MedialAxis computeMedialAxis(const Shape& input, const MatParams& params) {
   }
   std::vector<MatElement> elements = matElements(shape);
   const double tol = std::max(params.merge_tolerance, 1e-14) * (diag > 0 ? diag : 1.0);
-  Tracer tracer(elements, diag, tol);
-  tracer.run();
-  if (!tracer.error.empty()) {
-    out.error = tracer.error;
-    return out;
-  }
   mat::Diagram d;
-  for (const auto& n : tracer.nodes) d.nodes.push_back({n.x, n.r, n.order, n.boundary});
-  for (const auto& e : tracer.edges) d.edges.push_back(e);
-  MedialAxis axis = mat::assemble(std::move(elements), d, tol, params);
+  {
+    // The tracer's index and bookkeeping are freed before the MedialAxis is built (peak memory).
+    Tracer tracer(elements, diag, tol);
+    tracer.run();
+    if (!tracer.error.empty()) {
+      out.error = tracer.error;
+      return out;
+    }
+    d.nodes.reserve(tracer.nodes.size());
+    for (auto& n : tracer.nodes) d.nodes.push_back({n.x, n.r, std::move(n.order), n.boundary});
+    d.edges = std::move(tracer.edges);
+  }
+  MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params);
   // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
   if (axis.error.empty()) {
     const std::vector<std::string> problems = checkMedialAxis(axis);
