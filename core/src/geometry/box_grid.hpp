@@ -70,6 +70,44 @@ class BoxGrid {
       if (!f(static_cast<int>(p >> 32), static_cast<int>(p & 0xffffffffu))) return;
   }
 
+  /// Calls f(id) once for each inserted item registered in a cell that may meet the capsule of the
+  /// points within `radius` of the segment [a, b], its box meeting the capsule's box; stops early when
+  /// f returns false. Row by row, only the cells about the segment: a long diagonal capsule's box holds
+  /// far more cells than the capsule.
+  template <class F> void queryCapsule(Vec2 a, Vec2 b, double radius, F&& f) const {
+    Box cap;
+    cap.add(a), cap.add(b);
+    cap.min -= Vec2{radius}, cap.max += Vec2{radius};
+    long x0, y0, x1, y1;
+    range(cap, x0, y0, x1, y1);
+    ++stamp_;
+    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
+    const double h = bounds_.size().y / ny_;
+    for (long y = y0; y <= y1; ++y) {
+      // The part of the segment within `radius` of the row's strip, in y, bounds the capsule's part.
+      const double lo = bounds_.min.y + h * y - radius, hi = bounds_.min.y + h * (y + 1) + radius;
+      double s0 = 0, s1 = 1;
+      const double dy = b.y - a.y;
+      if (dy != 0) {
+        double u = (lo - a.y) / dy, v = (hi - a.y) / dy;
+        if (u > v) std::swap(u, v);
+        s0 = std::max(s0, u), s1 = std::min(s1, v);
+        if (s0 > s1) continue;
+      } else if (a.y < lo || a.y > hi) {
+        continue;
+      }
+      const double xa = a.x + s0 * (b.x - a.x), xb = a.x + s1 * (b.x - a.x);
+      const long ca = std::max(x0, cellX(std::min(xa, xb) - radius));
+      const long cb = std::min(x1, cellX(std::max(xa, xb) + radius));
+      for (uint32_t k = offsets_[y * nx_ + ca]; k < offsets_[y * nx_ + cb + 1]; ++k) {
+        const uint32_t id = ids_[k];
+        if (seen_[id] == stamp_) continue;
+        seen_[id] = stamp_;
+        if (boxes_[id].overlaps(cap) && !f(id)) return;
+      }
+    }
+  }
+
   /// Calls f(id) once for each inserted box overlapping `b`; stops early when f returns false.
   template <class F> void query(const Box& b, F&& f) const {
     long x0, y0, x1, y1;

@@ -378,6 +378,36 @@ struct Tracer {
     return dot(p - q, p - q);
   }
 
+  // A lower bound of the squared distance from element g to the segment [a, b]: exact for lines and
+  // reflex vertices; for an arc, that of its whole circle.
+  double squaredDistanceToSegment(int g, Vec2 a, Vec2 b) const {
+    const MatElement& e = el[g];
+    if (e.kind == MatElement::Kind::Arc) {
+      const double d = std::max(distanceToSegment(e.center, a, b) - e.radius, 0.0);
+      return d * d;
+    }
+    auto d2 = [](Vec2 p, Vec2 q0, Vec2 q1) {
+      const Vec2 q = closestOnSegment(p, q0, q1);
+      return dot(p - q, p - q);
+    };
+    if (e.kind == MatElement::Kind::ReflexVertex) return d2(e.center, a, b);
+    // Two segments are apart by the distance of one's end point to the other, unless they cross.
+    const double o1 = cross(b - a, e.start - a), o2 = cross(b - a, e.end - a);
+    const double o3 = cross(e.end - e.start, a - e.start), o4 = cross(e.end - e.start, b - e.start);
+    if (((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0))) return 0.0;
+    return std::min({d2(e.start, a, b), d2(e.end, a, b), d2(a, e.start, e.end), d2(b, e.start, e.end)});
+  }
+
+  // The largest radius on the straight piece of bisector b from t0 to t1 (r linear, or r = constant +
+  // slope·sqrt(base² + t²), whose maximum with a negative slope is at t = 0).
+  static double largestRadius(const mat::Bisector& b, double t0, double t1) {
+    double r = std::max(b.r(b.curve, t0), b.r(b.curve, t1));
+    if (b.r.of == RadiusFunction::Of::Hypot && std::min(t0, t1) < 0 && std::max(t0, t1) > 0) {
+      r = std::max(r, b.r(b.curve, 0.0));
+    }
+    return r;
+  }
+
   // An upper bound of the length of the curve from t0 to t1: |t1 - t0| on a line; on a conic, where ρ
   // is monotone (between the angles axis + kπ), the radial plus the angular travel, |Δρ| + max ρ |Δθ|.
   static double lengthBound(const MaCurve& c, double t0, double t1) {
@@ -554,6 +584,7 @@ struct Tracer {
     // nearly co-circular elements), and a piece as long as the radius would test every element
     // within twice the radius.
     double grow = min_length / 2;
+    const bool straight = e.bis.curve.kind == MaCurve::Kind::Line && e.bis.r.of != RadiusFunction::Of::Rho;
     int pieces = 0;
     for (double done = 0.0; done < best && done < s_max; ++pieces) {
       // Pieces are at least kPieceFraction min_length long where the curve is finite: only a numerical fault
@@ -569,6 +600,24 @@ struct Tracer {
         // valid part of the branch.
         if (best > done) best = std::numeric_limits<double>::infinity();
         break;
+      }
+      if (const double ds = std::min(grow, s_max - done); straight && ds > 0) {
+        // A straight piece: every disc along it lies within the capsule of its largest radius about
+        // it, so the piece may be far longer than the radius (a branch down a narrow wedge runs a
+        // long way at a small radius) and still query only the elements next to it.
+        grow *= 2;
+        const double tb = ta + dir * ds;
+        const Vec2 pa = e.bis.curve.at(ta), pb = e.bis.curve.at(tb);
+        const double radius = std::max(largestRadius(e.bis, ta, tb), 0.0) + near();
+        index.queryCapsule(pa, pb, radius, [&](int g) {
+          if (tested[g] != trace_count && squaredDistanceToSegment(g, pa, pb) <= radius * radius) {
+            tested[g] = trace_count;
+            solve(g);
+          }
+          return true;
+        });
+        done += ds;
+        continue;
       }
       const double ra = std::max(r_at, 0.0);
       const double target = std::min(std::max(ra, min_length) * kPieceFraction, grow);
