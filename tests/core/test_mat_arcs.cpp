@@ -186,3 +186,25 @@ TEST_CASE("mat arcs: 200 random polygons with every edge bent into an arc") {
   CHECK(failed == 0);
   CHECK(compared > 100);
 }
+
+TEST_CASE("mat arcs: glyph pieces with nearly tangent biarc joints (a font survey's failures)") {
+  // Contours cut from DejaVu glyphs (ά, ☺, Ω, ², ½) whose biarc approximation has joints turning by
+  // 5e-5 to 1e-3 rad between arcs of radii up to 20 times the glyph: ill-conditioned vertices whose
+  // computed positions differ along the branch, and conic bisectors of nearly tangent circles.
+  const char* paths[] = {
+      "M962 -1012Q813 27 564 25Q316 23 207.5 -128Z",
+      "M33 -746Q859 -1332 1030 -1160Q1200 -989 1200 -746Z",
+      "M1487 -178Q477 -1511 782 -1511Q1085 -1511 1278 -1314Q1470 -1118 1470 -809Z",
+      "M268 -782L692 -668L94 -778Q128 -809 191 -865Q535 -1170 535 -1264Q512 -1520 599 -1454Q686 -1141 355 -857Z",
+      "M1431 -114L1855 0L1257 -110Q1291 -141 1354 -197Q1698 -502 1698 -596Q1675 -852 1762 -786Q1849 -473 1518 -189Z",
+  };
+  for (const char* d : paths) {
+    INFO(d);
+    const std::string svg = std::string("<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"") + d + "\"/></svg>";
+    const io::Drawing drawing = io::readSvg(svg, "glyph.svg");
+    const std::vector<Shape> regions = assembleRegions(drawing.loops, drawing.fill_rule);
+    REQUIRE(regions.size() == 1);
+    REQUIRE(validate(regions[0]).empty());
+    CHECK(bruteForce(approximateCurves(normalize(regions[0]), kDefaultCurveTolerance)) == "");
+  }
+}

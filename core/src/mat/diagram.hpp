@@ -15,6 +15,18 @@ namespace matmesh::mat {
 /// vertex element, and the Voronoi edge there is the common normal.
 constexpr double kFlatAngle = 1e-9;
 
+/// Two points closer than `near(tol)` are one branch point (tol: the absolute tolerance of the tracing).
+inline double near(double tol) { return 8 * tol; }
+
+/// How far apart two computed positions of one Voronoi vertex of radius r may lie where the vertex is
+/// ill-conditioned (nearly parallel bisectors, a nearly flat reflex or biarc joint, a near-regular
+/// polygon): an element admitted at distance r + near from one position lies on a disc through the
+/// other, which differs to second order, by up to sqrt(2 r near) along the branch. The tracer takes
+/// positions this close, sharing three elements, as one vertex; a branch then ends this close to it.
+inline double vertexSpread(double r, double tol) {
+  return 2 * std::sqrt(2 * std::max(r, near(tol)) * near(tol));
+}
+
 /// The turn from tangent t0 to tangent t1, in (-π, π]: positive to the left (convex with the material
 /// on the left), negative to the right (reflex).
 inline double turn(Vec2 t0, Vec2 t1) { return std::atan2(cross(t0, t1), dot(t0, t1)); }

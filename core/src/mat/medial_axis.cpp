@@ -286,12 +286,13 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
     if (closed) continue;
     const auto& ps = m.branch_points[b.start];
     const auto& pe = m.branch_points[b.end];
-    if (distance(ps.position, b.pointAt(0)) > tol || std::abs(ps.h - b.radiusAt(0)) > tol) {
-      fail(name() + ": does not start at its start point");
-    }
-    if (distance(pe.position, b.pointAt(1)) > tol || std::abs(pe.h - b.radiusAt(1)) > tol) {
-      fail(name() + ": does not end at its end point");
-    }
+    // An ill-conditioned vertex is one branch point for all its computed positions (vertexSpread).
+    auto off = [&](const BranchPoint& p, double s) {
+      const double slack = std::max(tol, mat::vertexSpread(p.h, m.tolerance));
+      return distance(p.position, b.pointAt(s)) > slack || std::abs(p.h - b.radiusAt(s)) > slack;
+    };
+    if (off(ps, 0)) fail(name() + ": does not start at its start point");
+    if (off(pe, 1)) fail(name() + ": does not end at its end point");
   }
   for (size_t i = 1; i < m.stages.size(); ++i) {
     if (!(m.stages[i - 1].h < m.stages[i].h)) fail("stages not ascending at " + std::to_string(i));

@@ -121,18 +121,14 @@ struct Tracer {
 
   // One length decides everything: two points closer than this are one branch point, and an element
   // this close to a point's radius is at the point.
-  double near() const { return 8 * tol; }
+  double near() const { return mat::near(tol); }
   // An element joins a branch point beyond the three it was computed from only this close to its
   // radius: far below near(), as nearly co-circular elements are common (a vertex 1e-5 of the diagonal
   // away from another can have a fourth element within 1e-9 of its radius) and distinct vertices must
   // stay distinct; genuinely coincident ones (symmetric shapes) agree to rounding.
   double extra() const { return 1e-3 * near(); }
-  // Two computed positions of one Voronoi vertex of radius r sharing three or more elements (three
-  // lines have one equidistant point on their material sides) may lie this far apart where the vertex
-  // is ill-conditioned (nearly parallel bisectors, a nearly flat reflex vertex, a near-regular
-  // polygon): an element admitted at distance r + near() from one position lies on a disc through the
-  // other, which differs to second order, by up to sqrt(2 r near()) along the branch.
-  double reach(double r) const { return 2 * std::sqrt(2 * std::max(r, near()) * near()); }
+  // Two computed positions of one Voronoi vertex sharing three or more elements (see vertexSpread).
+  double reach(double r) const { return mat::vertexSpread(r, tol); }
 
   long long key(long long i, long long j) const { return i * 73856093LL ^ j * 19349663LL; }
 
@@ -426,18 +422,42 @@ struct Tracer {
     return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
   }
 
+  // Whether the convex joint of neighbours `right` and `left` (one of them an arc) is so nearly flat
+  // that the straight line between their normals there is their bisector to the tolerance all across
+  // the shape: for a turn θ and curvatures κ, the distances to the two elements along it differ by
+  // about s² sin²(θ/2) |κa - κb| / 2 at s from the joint, and the joint point (standing in for one of
+  // them in the intrusion solves) by s θ² / 8. The exact conic of two nearly tangent circles is too
+  // ill-conditioned to trace (its focal parameter cancels to nothing).
+  bool nearlyFlat(int right, int left) const {
+    if (el[right].kind == MatElement::Kind::ReflexVertex || el[left].kind == MatElement::Kind::ReflexVertex) {
+      return false;
+    }
+    if (el[right].kind == MatElement::Kind::Line && el[left].kind == MatElement::Kind::Line) return false;
+    const int p = el[right].next == left ? right : left, q = p == right ? left : right;
+    if (el[p].next != q) return false;
+    const double theta = std::abs(mat::turn(mat::unitTangent(el[p], true), mat::unitTangent(el[q], false)));
+    auto curvature = [&](const MatElement& e) {
+      return e.kind == MatElement::Kind::Arc ? (e.ccw ? 1.0 : -1.0) / e.radius : 0.0;
+    };
+    const double s = std::sin(theta / 2);
+    return diag * diag * s * s * std::abs(curvature(el[p]) - curvature(el[q])) / 2 <= tol &&
+           diag * theta * theta / 8 <= tol;
+  }
+
   // The bisector carrying the branch between elements right and left. At a flat joint it is the
   // common normal there (r = the distance to the joint); from a convex vertex of two lines the angle
   // bisector through the vertex itself, its direction from the sum of the normals, which stays exact
   // where the lines are nearly parallel and their computed intersection would be far off.
   mat::Bisector branchBisector(int right, int left, const Vec2* joint, const Vec2* vertex) const {
     if (joint) {
-      const int first = el[right].end == *joint ? right : left;
+      // Between the two normals at the joint (they agree at a flat one, nearly at a nearly flat one).
+      const Vec2 na = perpLeft(mat::unitTangent(el[right], el[right].end == *joint));
+      const Vec2 nb = perpLeft(mat::unitTangent(el[left], el[left].end == *joint));
       mat::Bisector b;
       b.curve.kind = MaCurve::Kind::Line;
       b.curve.origin = *joint;
-      b.curve.direction = perpLeft(mat::unitTangent(el[first], true));
-      b.r = {RadiusFunction::Of::T, 0.0, 1.0, 0.0};
+      b.curve.direction = (na + nb) / norm(na + nb);
+      b.r = {RadiusFunction::Of::T, 0.0, dot(na, b.curve.direction), 0.0};
       b.ok = true;
       return b;
     }
@@ -479,7 +499,11 @@ struct Tracer {
     e.left = left;
     e.right = right;
     Vec2 joint;
-    const bool flat = mat::flatJoint(el, right, left, x0, &joint);
+    bool flat = mat::flatJoint(el, right, left, x0, &joint);
+    if (!flat && n.boundary && nearlyFlat(right, left)) {
+      flat = true;
+      joint = x0;
+    }
     e.bis = branchBisector(right, left, flat ? &joint : nullptr, n.boundary ? &x0 : nullptr);
     if (!e.bis.ok) {
       return fail("no bisector of elements " + std::to_string(right) + " and " + std::to_string(left), x0);
@@ -585,6 +609,9 @@ struct Tracer {
     // within twice the radius.
     double grow = min_length / 2;
     const bool straight = e.bis.curve.kind == MaCurve::Kind::Line && e.bis.r.of != RadiusFunction::Of::Rho;
+    // The radius never falls below its start, where an ill-conditioned conic (two nearly tangent
+    // circles of large radii) can put it a little below 0 at a boundary vertex.
+    const double r_floor = std::min(-near(), e.bis.r(e.bis.curve, t0) - near());
     int pieces = 0;
     for (double done = 0.0; done < best && done < s_max; ++pieces) {
       // Pieces are at least kPieceFraction min_length long where the curve is finite: only a numerical fault
@@ -595,7 +622,7 @@ struct Tracer {
       const double r_at = e.bis.r(e.bis.curve, ta);
       // No empty disc about a point of the shape is wider than its diagonal, and r < 0 is off the
       // material side: the rest of the curve (towards a parabola's or hyperbola's asymptote) is out.
-      if (!(r_at <= diag && r_at >= -near())) {
+      if (!(r_at <= diag && r_at >= r_floor)) {
         // An end found beyond (a conic's parameter wrapping round to a point behind) is not on the
         // valid part of the branch.
         if (best > done) best = std::numeric_limits<double>::infinity();
