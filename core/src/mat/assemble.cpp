@@ -101,7 +101,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
       convex_ok[i] = convex && materialAngle(el[e], el[q]) <= ta + 1e-12;
       p.kind = convex_ok[i] ? BranchPoint::Kind::ConvexVertex : BranchPoint::Kind::BoundaryVertex;
     }
-    m.branch_points.push_back(p);
+    m.branch_points.push_back(std::move(p));
   }
 
   struct Piece {
@@ -136,7 +136,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
       p.h = e.bis.r(e.bis.curve, tm);
       p.elements = {std::min(e.left, e.right), std::max(e.left, e.right)};
       const int id = static_cast<int>(m.branch_points.size());
-      m.branch_points.push_back(p);
+      m.branch_points.push_back(std::move(p));
       addBranch(e, e.from, id, e.t_from, tm);
       addBranch(e, id, e.to, tm, e.t_to);
     } else {

@@ -74,8 +74,9 @@ struct Tracer {
   int trace_count = 0;
   std::vector<Node> nodes;
   std::vector<Edge> edges;
-  // Nodes by position: cells of side 2 near(), so that the nodes within near() of a point lie in the
-  // 2 × 2 cells nearest to it; each cell keeps its nodes as a chain through `next_in_cell`.
+  // Nodes by position: cells of side 8 near(), so that the nodes within near() of a point lie in its
+  // own cell or, near a cell's side, in up to 2 × 2 cells; each cell keeps its nodes as a chain
+  // through `next_in_cell`.
   std::unordered_map<long long, int> grid;
   std::vector<int> next_in_cell;
   double cell = 1.0;
@@ -90,7 +91,7 @@ struct Tracer {
 
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
       : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
-        tested(elements.size(), -1), cell(std::max(2 * near(), 1e-300)), nodes_of(elements.size()) {
+        tested(elements.size(), -1), cell(std::max(8 * near(), 1e-300)), nodes_of(elements.size()) {
     // About one boundary vertex and two interior nodes per element, three edges per node.
     nodes.reserve(3 * elements.size());
     next_in_cell.reserve(3 * elements.size());
@@ -136,8 +137,10 @@ struct Tracer {
     // The cells met by the box of half-width near() about x.
     const long long i0 = static_cast<long long>(std::floor((x.x - near()) / cell));
     const long long j0 = static_cast<long long>(std::floor((x.y - near()) / cell));
-    for (long long i = i0; i <= i0 + 1; ++i) {
-      for (long long j = j0; j <= j0 + 1; ++j) {
+    const long long i1 = static_cast<long long>(std::floor((x.x + near()) / cell));
+    const long long j1 = static_cast<long long>(std::floor((x.y + near()) / cell));
+    for (long long i = i0; i <= i1; ++i) {
+      for (long long j = j0; j <= j1; ++j) {
         const auto it = grid.find(key(i, j));
         if (it == grid.end()) continue;
         for (int n = it->second; n >= 0; n = next_in_cell[n]) {
@@ -628,10 +631,11 @@ struct Tracer {
         if (best > done) best = std::numeric_limits<double>::infinity();
         break;
       }
-      if (const double ds = std::min(grow, s_max - done); straight && ds > 0) {
-        // A straight piece: every disc along it lies within the capsule of its largest radius about
-        // it, so the piece may be far longer than the radius (a branch down a narrow wedge runs a
-        // long way at a small radius) and still query only the elements next to it.
+      if (const double ds = std::min(grow, s_max - done); straight && ds > 0 && grow > 2 * std::max(r_at, min_length)) {
+        // A straight piece longer than twice its radius: every disc along it lies within the capsule
+        // of its largest radius about it, so the piece may be far longer than the radius (a branch
+        // down a narrow wedge runs a long way at a small radius) and still query only the elements
+        // next to it. Shorter pieces query the disc about their midpoint, a cheaper test.
         grow *= 2;
         const double tb = ta + dir * ds;
         const Vec2 pa = e.bis.curve.at(ta), pb = e.bis.curve.at(tb);
