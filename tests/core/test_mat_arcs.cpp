@@ -188,7 +188,7 @@ TEST_CASE("mat arcs: 200 random polygons with every edge bent into an arc") {
 }
 
 TEST_CASE("mat arcs: glyph pieces with nearly tangent biarc joints (a font survey's failures)") {
-  // Contours cut from DejaVu glyphs (ά, ☺, Ω, ², ½) whose biarc approximation has joints turning by
+  // Contours cut from DejaVu glyphs (ά, ☺, Ω, ², ½, ÷, İ) whose biarc approximation has joints turning by
   // 5e-5 to 1e-3 rad between arcs of radii up to 20 times the glyph: ill-conditioned vertices whose
   // computed positions differ along the branch, and conic bisectors of nearly tangent circles.
   const char* paths[] = {
@@ -197,6 +197,12 @@ TEST_CASE("mat arcs: glyph pieces with nearly tangent biarc joints (a font surve
       "M1487 -178Q477 -1511 782 -1511Q1085 -1511 1278 -1314Q1470 -1118 1470 -809Z",
       "M268 -782L692 -668L94 -778Q128 -809 191 -865Q535 -1170 535 -1264Q512 -1520 599 -1454Q686 -1141 355 -857Z",
       "M1431 -114L1855 0L1257 -110Q1291 -141 1354 -197Q1698 -502 1698 -596Q1675 -852 1762 -786Q1849 -473 1518 -189Z",
+      // The dots of ÷ and İ: circles of 8 quadratics, 46 arcs whose centres crowd about the dot's
+      // centre, nearly co-circular at the default tolerance (traced at another one).
+      "M725 -1012Q725 -1068 763.5 -1106.5Q802 -1145 858 -1145Q913 -1145 952 -1106Q991 -1067 991 -1012Q991 -956 952 "
+      "-917.5Q913 -879 858 -879Q801 -879 763 -917Q725 -955 725 -1012Z",
+      "M406 -1886Q453 -1886 488 -1851Q523 -1816 523 -1770Q523 -1720 489.5 -1686.5Q456 -1653 406 -1653Q356 -1653 "
+      "322.5 -1686.5Q289 -1720 289 -1770Q289 -1816 324 -1851Q359 -1886 406 -1886Z",
   };
   for (const char* d : paths) {
     INFO(d);

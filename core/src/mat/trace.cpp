@@ -773,6 +773,35 @@ struct Tracer {
   }
 };
 
+// The medial axis traced at absolute tolerance tol, checked by its invariants.
+MedialAxis traceAxis(std::vector<MatElement> elements, double diag, double tol, const MatParams& params) {
+  mat::Diagram d;
+  {
+    // The tracer's index and bookkeeping are freed before the MedialAxis is built (peak memory).
+    Tracer tracer(elements, diag, tol);
+    tracer.run();
+    if (!tracer.error.empty()) {
+      MedialAxis bad;
+      bad.error = tracer.error;
+      return bad;
+    }
+    d.nodes.reserve(tracer.nodes.size());
+    for (auto& n : tracer.nodes) d.nodes.push_back({n.x, n.r, std::move(n.order), n.boundary});
+    d.edges = std::move(tracer.edges);
+  }
+  MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params);
+  // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
+  if (axis.error.empty()) {
+    const std::vector<std::string> problems = checkMedialAxis(axis);
+    if (!problems.empty()) {
+      MedialAxis bad;
+      bad.error = "inconsistent medial axis: " + problems.front();
+      return bad;
+    }
+  }
+  return axis;
+}
+
 }  // namespace
 
 MedialAxis computeMedialAxis(const Shape& input, const MatParams& params) {
@@ -795,32 +824,19 @@ MedialAxis computeMedialAxis(const Shape& input, const MatParams& params) {
       }
     }
   }
-  std::vector<MatElement> elements = matElements(shape);
+  const std::vector<MatElement> elements = matElements(shape);
   const double tol = std::max(params.merge_tolerance, 1e-14) * (diag > 0 ? diag : 1.0);
-  mat::Diagram d;
-  {
-    // The tracer's index and bookkeeping are freed before the MedialAxis is built (peak memory).
-    Tracer tracer(elements, diag, tol);
-    tracer.run();
-    if (!tracer.error.empty()) {
-      out.error = tracer.error;
-      return out;
-    }
-    d.nodes.reserve(tracer.nodes.size());
-    for (auto& n : tracer.nodes) d.nodes.push_back({n.x, n.r, std::move(n.order), n.boundary});
-    d.edges = std::move(tracer.edges);
+  // Which positions are one branch point and which elements are at it are tolerance decisions; where
+  // nearly co-circular elements make them inconsistent at one tolerance (a circle drawn as dozens of
+  // arcs, vertices 1e-8 of the diagonal apart), another one usually resolves them. The axis records
+  // the tolerance it was traced at; the error reported is that of the first.
+  MedialAxis first;
+  for (const double factor : {1.0, 8.0, 1.0 / 8, 64.0, 1.0 / 64, 512.0, 4096.0}) {
+    MedialAxis axis = traceAxis(elements, diag, tol * factor, params);
+    if (axis.error.empty()) return axis;
+    if (factor == 1.0) first = std::move(axis);
   }
-  MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params);
-  // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
-  if (axis.error.empty()) {
-    const std::vector<std::string> problems = checkMedialAxis(axis);
-    if (!problems.empty()) {
-      MedialAxis bad;
-      bad.error = "inconsistent medial axis: " + problems.front();
-      return bad;
-    }
-  }
-  return axis;
+  return first;
 }
 
 }  // namespace matmesh
