@@ -10,7 +10,9 @@
 #   matmesh_app       the viewer without a platform: state, panels, frames. No GLFW, no GL library.
 #   matmesh-viewer    the window: matmesh_app + GLFW + libGL; execs the headless binary for --headless.
 #   matmesh_headless, matmesh-viewer-headless
-#                     OSMesa off-screen frames: matmesh_app + libOSMesa, never libGL (frames would be black).
+#                     OSMesa off-screen frames: matmesh_app + libOSMesa, never libGL (frames would be black);
+#                     the library's HeadlessSession drives a viewer frame by frame for tests/viewer and
+#                     bench/ (matmesh-bench-viewer).
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(CLI11 REQUIRED)
@@ -63,7 +65,7 @@ target_link_libraries(matmesh_app PUBLIC matmesh_render matmesh_imgui_gl3 CLI11:
 add_executable(matmesh-viewer app/main_window.cpp)
 target_link_libraries(matmesh-viewer PRIVATE matmesh_app glfw OpenGL::GL)
 
-add_library(matmesh_headless STATIC headless/offscreen.cpp headless/shot.cpp)
+add_library(matmesh_headless STATIC headless/offscreen.cpp headless/session.cpp headless/shot.cpp)
 target_link_libraries(matmesh_headless PUBLIC matmesh_app PkgConfig::OSMESA)
 add_executable(matmesh-viewer-headless headless/main.cpp)
 target_link_libraries(matmesh-viewer-headless PRIVATE matmesh_headless)

@@ -1,7 +1,8 @@
 # Viewer tests; all run in the normal test run without an X server.
 #   matmesh-viewer-scene-tests   the GL-free scene: what is drawn, picking, camera, the draw mode
 #   matmesh-viewer-golden-tests  golden images and pixel assertions of every stage, rendered in process
-#                                with OSMesa, and the medial axis worker thread.
+#                                with OSMesa, the medial axis worker thread, and the stages of a viewer
+#                                driven frame by frame (a new threshold angle, an engine error).
 #                                Regenerate the goldens on purpose with
 #                                  MATMESH_UPDATE_GOLDENS=1 ctest --test-dir build -R golden
 #   viewer-window-smoke          the real GLFW window under Xvfb (skipped when xvfb-run is missing)
@@ -16,8 +17,8 @@ target_include_directories(matmesh_image_compare PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(matmesh_image_compare PUBLIC matmesh_render)
 
 # OSMesa only, never libGL (TOOLCHAIN.md): matmesh_headless brings libOSMesa.
-add_executable(matmesh-viewer-golden-tests golden_test.cpp stage_golden_test.cpp worker_test.cpp export_test.cpp
-  scene_main.cpp)
+add_executable(matmesh-viewer-golden-tests golden_test.cpp stage_golden_test.cpp mat_stage_test.cpp
+  worker_test.cpp export_test.cpp scene_main.cpp)
 target_link_libraries(matmesh-viewer-golden-tests PRIVATE
   matmesh_headless matmesh_image_compare doctest::doctest)
 target_compile_definitions(matmesh-viewer-golden-tests PRIVATE

@@ -144,6 +144,9 @@ class Viewer {
   void startDrawing(bool from_current_shape);
   void setMode(Mode mode);
   void setStage(Stage stage);
+  /// The threshold angle TA in degrees (the Stage panel's slider): the next frame asks the worker for
+  /// the axis at it; the axis on show stays until that one arrives and replaces it.
+  void setThresholdAngle(double degrees) { s_.threshold_angle_deg = degrees; }
   /// Moves h to the previous or next offset stage's distance.
   void stepEvent(bool forward);
   /// Plays the grass-fire from h (from 0 when h is at the end), or pauses it.

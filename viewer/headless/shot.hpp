@@ -1,5 +1,5 @@
 // One off-screen picture of the viewer: the same Viewer frames as the window, driven without a window
-// system (ImGui's io filled by hand: display size, a fixed time step, no pointer). Used by
+// system through a HeadlessSession (session.hpp: ImGui's io filled by hand, a fixed time step). Used by
 // matmesh-viewer-headless and, in process, by the golden-image tests.
 #pragma once
 

@@ -18,7 +18,8 @@ void messageBanner(Viewer& v) {
   const float x = float(s.canvas.min.x) / fbs + 12.0f, y = float(s.canvas.min.y) / fbs + 12.0f;
   ImGui::SetNextWindowPos({x, y});
   ImGui::SetNextWindowSizeConstraints({0, 0}, {float(s.canvas.size().x) / fbs - 24.0f, 400.0f});
-  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.35f, 0.08f, 0.08f, 0.92f));
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, {palette::kBanner.r, palette::kBanner.g, palette::kBanner.b,
+                                            palette::kBanner.a});
   constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                      ImGuiWindowFlags_NoMove;

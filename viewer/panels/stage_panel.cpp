@@ -84,7 +84,7 @@ void stagePanel(Viewer& v) {
 
   ImGui::PushItemWidth(-ImGui::CalcTextSize("curve tolerance").x - ImGui::GetStyle().ItemInnerSpacing.x);
   float angle = float(s.threshold_angle_deg);
-  if (ImGui::SliderFloat("threshold angle", &angle, 90.0f, 180.0f, "%.1f deg")) s.threshold_angle_deg = angle;
+  if (ImGui::SliderFloat("threshold angle", &angle, 90.0f, 180.0f, "%.1f deg")) v.setThresholdAngle(angle);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("A convex vertex up to this material angle gets an MA branch (paper 3.2)");
   float tolerance = float(s.curve_tolerance);

@@ -48,6 +48,8 @@ inline constexpr Color kFinal = Color::rgb8(230, 40, 40);
 inline constexpr Color kVoronoiEdges = Color::rgb8(150, 150, 170);
 inline constexpr Color kRegionEdges = Color::rgb8(200, 200, 210, 190);
 inline constexpr Color kDisc = Color::rgb8(255, 255, 255, 200);
+// The banner over the canvas that shows a reader's, the validator's or the medial axis engine's error.
+inline constexpr Color kBanner = {0.35f, 0.08f, 0.08f, 0.92f};
 }  // namespace palette
 
 /// The colour of radius r as a fraction u = r / largest radius in [0, 1] (clamped): blue, green, yellow,
