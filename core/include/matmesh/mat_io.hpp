@@ -24,7 +24,8 @@ Box boundingBox(const MedialAxis& axis);
 /// first and last samples are exactly those branch points (position and h), a line has only those two,
 /// and a conic has enough that the polyline through them stays within `tolerance` (absolute) of the
 /// exact curve. r is the radius function at each sample. A closed branch (no end points) is sampled
-/// from t0 to t1. Tolerances below 1e-9 of the bounding-box diagonal are raised to that.
+/// from t0 to t1. Tolerances below the axis's own (MedialAxis::tolerance, by default 1e-9 of the
+/// bounding-box diagonal) are raised to that.
 std::vector<glm::dvec3> sampleBranch(const MedialAxis& axis, int branch, double tolerance);
 
 /// The boundary of a Voronoi region as a closed polygon (the first point is not repeated), counter-

@@ -294,6 +294,12 @@ std::vector<Vec2> regionPolygon(const MedialAxis& axis, int region, double toler
   return out;
 }
 
+// The axis's own tolerance (no walk over its elements: a viewer samples every branch of a big axis),
+// or for an axis without one, kMinTolerance of its diagonal.
+double minTolerance(const MedialAxis& axis) {
+  return axis.tolerance > 0 ? axis.tolerance : kMinTolerance * boundingBox(axis).diagonal();
+}
+
 }  // namespace
 
 Box boundingBox(const MedialAxis& axis) {
@@ -310,11 +316,11 @@ Box boundingBox(const MedialAxis& axis) {
 }
 
 std::vector<glm::dvec3> sampleBranch(const MedialAxis& axis, int branch, double tolerance) {
-  return branchSamples(axis, branch, std::max(tolerance, kMinTolerance * boundingBox(axis).diagonal()));
+  return branchSamples(axis, branch, std::max(tolerance, minTolerance(axis)));
 }
 
 std::vector<Vec2> sampleRegion(const MedialAxis& axis, int region, double tolerance) {
-  return regionPolygon(axis, region, std::max(tolerance, kMinTolerance * boundingBox(axis).diagonal()));
+  return regionPolygon(axis, region, std::max(tolerance, minTolerance(axis)));
 }
 
 json matToJson(const std::vector<MedialAxis>& domains, const std::string& file, double threshold_angle_deg) {
