@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 #include <matmesh/approximate.hpp>
+#include <matmesh/validate.hpp>
 
 #include <cstdio>
 #include <random>
@@ -531,4 +532,27 @@ TEST_CASE("approximateCurves: a shape with holes keeps its lines and arcs and cl
                                        [](const Element& e) { return kindOf(e) != ElementKind::Curve; })));
   }
   CHECK(std::abs(out.area() - shape.area()) <= abs_tol * shape.perimeter());
+}
+
+TEST_CASE("approximateCurves keeps a valid shape valid: a sliver narrower than the tolerance is refined") {
+  // A wavy sliver 3e-5 wide: arcs within 1e-4 of each wave cross the other side, the curves do not.
+  Shape s;
+  s.outer.elements.push_back(Nurbs::bezier({{0, 0}, {0.3, 0.3}, {0.7, -0.3}, {1, 0}}));
+  s.outer.elements.push_back(Line{{1, 0}, {1, 3e-5}});
+  s.outer.elements.push_back(Nurbs::bezier({{1, 3e-5}, {0.7, 3e-5 - 0.3}, {0.3, 3e-5 + 0.3}, {0, 3e-5}}));
+  s.outer.elements.push_back(Line{{0, 3e-5}, {0, 0}});
+  REQUIRE(validate(s).empty());
+  Shape once;  // each curve approximated once at the tolerance, as before refinement
+  for (const Element& e : s.outer.elements) {
+    if (const auto* c = std::get_if<Nurbs>(&e)) {
+      const auto pieces = approximateCurve(*c, 1e-4 * s.boundingBox().diagonal());
+      once.outer.elements.insert(once.outer.elements.end(), pieces.begin(), pieces.end());
+    } else {
+      once.outer.elements.push_back(e);
+    }
+  }
+  CHECK(hasErrors(validate(once)));
+  const Shape refined = approximateCurves(s, 1e-4);
+  CHECK(validate(refined).empty());
+  CHECK(refined.outer.elements.size() > once.outer.elements.size());
 }

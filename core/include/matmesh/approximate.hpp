@@ -16,8 +16,13 @@ constexpr double kDefaultCurveTolerance = 1e-4;
 /// (or not positive) are raised to that; a curve failing check() gives its end control points' chord.
 std::vector<Element> approximateCurve(const Nurbs& curve, double tolerance);
 
+/// The finest tolerance approximateCurves refines to, relative to the shape's bounding-box diagonal.
+constexpr double kMinRefinedTolerance = 1e-8;
+
 /// Every curve of every loop replaced by its approximation; lines and arcs are kept. `tolerance` is
-/// relative to the shape's bounding-box diagonal.
+/// relative to the shape's bounding-box diagonal. A valid shape stays valid: where the approximation
+/// of a spike or a gap narrower than the tolerance would cross itself or touch another loop, the curves
+/// are approximated ten times finer, down to kMinRefinedTolerance.
 Shape approximateCurves(const Shape& shape, double tolerance = kDefaultCurveTolerance);
 
 }  // namespace matmesh

@@ -7,6 +7,7 @@
 #include <matmesh/io.hpp>
 #include <matmesh/mat.hpp>
 #include <matmesh/mat_io.hpp>
+#include <matmesh/validate.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +27,15 @@ void runMat(const std::string& input, const std::string& output, const MatParams
   for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
   std::vector<MedialAxis> axes;
   for (size_t k = 0; k < loaded.regions.size(); ++k) {
-    axes.push_back(computeMedialAxis(approximateCurves(loaded.regions[k], curve_tolerance), params));
+    const Shape arcs = approximateCurves(loaded.regions[k], curve_tolerance);
+    // Curves that come closer than the tolerance (a self-overlapping cusp in a font) stay invalid
+    // however finely they are approximated.
+    for (const Issue& issue : validate(arcs)) {
+      if (issue.severity == Issue::Severity::Error) {
+        throw io::Error(input + ": region " + std::to_string(k + 1) + " approximated by arcs: " + issue.message());
+      }
+    }
+    axes.push_back(computeMedialAxis(arcs, params));
     if (!axes.back().error.empty()) {
       throw io::Error(input + ": medial axis of region " + std::to_string(k + 1) + ": " + axes.back().error);
     }

@@ -15,6 +15,7 @@
 // equal parts as the biarc's cubic error order predicts, down to a depth limit where the better of
 // biarc and chord is kept.
 #include <matmesh/approximate.hpp>
+#include <matmesh/validate.hpp>
 
 #include <glm/vec3.hpp>
 
@@ -693,22 +694,38 @@ std::vector<Element> approximateCurve(const Nurbs& curve, double tolerance) {
 }
 
 Shape approximateCurves(const Shape& shape, double tolerance) {
-  const double absolute = tolerance * shape.boundingBox().diagonal();
-  auto loop = [&](const Loop& l) {
-    Loop r;
-    for (const Element& e : l.elements) {
-      if (const auto* c = std::get_if<Nurbs>(&e)) {
-        const auto pieces = approximateCurve(*c, absolute);
-        r.elements.insert(r.elements.end(), pieces.begin(), pieces.end());
-      } else {
-        r.elements.push_back(e);
+  const double diagonal = shape.boundingBox().diagonal();
+  auto approximate = [&](double relative) {
+    auto loop = [&](const Loop& l) {
+      Loop r;
+      for (const Element& e : l.elements) {
+        if (const auto* c = std::get_if<Nurbs>(&e)) {
+          const auto pieces = approximateCurve(*c, relative * diagonal);
+          r.elements.insert(r.elements.end(), pieces.begin(), pieces.end());
+        } else {
+          r.elements.push_back(e);
+        }
       }
-    }
-    return r;
+      return r;
+    };
+    Shape out;
+    out.outer = loop(shape.outer);
+    for (const Loop& h : shape.holes) out.holes.push_back(loop(h));
+    return out;
   };
-  Shape out;
-  out.outer = loop(shape.outer);
-  for (const Loop& h : shape.holes) out.holes.push_back(loop(h));
+  const auto hasCurves = [](const Loop& l) {
+    return std::any_of(l.elements.begin(), l.elements.end(), [](const Element& e) {
+      return std::holds_alternative<Nurbs>(e);
+    });
+  };
+  const bool curves = hasCurves(shape.outer) || std::any_of(shape.holes.begin(), shape.holes.end(), hasCurves);
+  Shape out = approximate(tolerance);
+  if (!curves || hasErrors(validate(shape))) return out;
+  // Arcs within the tolerance of a spike or a gap narrower than it may cross where the curves do not:
+  // ten times finer until the approximation is as valid as the curves.
+  for (double finer = tolerance / 10; hasErrors(validate(out)) && finer >= kMinRefinedTolerance; finer /= 10) {
+    out = approximate(finer);
+  }
   return out;
 }
 
