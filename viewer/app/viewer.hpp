@@ -46,7 +46,7 @@ struct Document {
   std::string path;  // the file it came from, "" for a drawing
   std::string name;  // for the title and the status bar
   std::vector<Shape> regions;
-  std::vector<std::string> warnings;  // the reader's (dropped zero-length elements, …)
+  std::vector<std::string> warnings;  // the reader's (dropped elements shorter than the join tolerance, …)
   std::uint64_t revision = 0;         // changes with the regions (the shape layers' dirty flag)
 };
 

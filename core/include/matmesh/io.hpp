@@ -36,15 +36,18 @@ Drawing readSvg(std::string_view text, const std::string& name, const Tolerances
 Drawing readDxf(std::string_view text, const std::string& name, const Tolerances& tol = {});
 
 /// Chains loose elements (any direction) into closed loops, joining end points closer than `gap`
-/// (absolute) and snapping them together exactly. Throws Error("NAME: open loop, …") when a chain does
-/// not close, naming the dangling end point; elements that branch (three ends at a point) are an error.
-/// `origins`, when given, has one entry per element saying where it came from in the file (e.g.
-/// "LINE at line 120"); errors then name it.
+/// (absolute; transitively, through other end points) and snapping them together exactly with joinEnds.
+/// An element whose two ends join and that is no longer than 2·gap (it fits within the gap of one
+/// point) is degenerate: it is dropped, with a warning in `warnings` when given. Throws
+/// Error("NAME: open loop, …") when a chain does not close, naming the dangling end point; elements
+/// that branch (three ends at a point) are an error. `origins`, when given, has one entry per element
+/// saying where it came from in the file (e.g. "LINE at line 120"); errors and warnings then name it.
 std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const std::string& name,
-                             const std::vector<std::string>* origins = nullptr);
+                             const std::vector<std::string>* origins = nullptr,
+                             std::vector<std::string>* warnings = nullptr);
 
 /// Everything a tool needs from an input file: read by extension (.json .poly .svg .dxf), tidied
-/// (zero-length elements dropped with a warning, tiny gaps closed), loops validated, sorted into regions, each region validated and
+/// (elements shorter than the join tolerance dropped with a warning, tiny gaps closed), loops validated, sorted into regions, each region validated and
 /// normalised. Throws Error on the first problem.
 struct Loaded {
   std::vector<Shape> regions;

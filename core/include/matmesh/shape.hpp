@@ -40,6 +40,15 @@ struct Shape {
 /// Outer loop counter-clockwise, holes clockwise.
 Shape normalize(Shape s);
 
+/// Joins two consecutive elements whose ends nearly coincide: moves the end of `prev` and the start of
+/// `next` onto one point chosen so that arcs keep their end points on their circles (the medial axis
+/// relies on it). The point is an arc's own end when the other element is a line or a curve, a curve's
+/// end rather than a line's, the start of `next` for two lines; for two arcs, the intersection of their
+/// circles when it lies within `reach` (the join tolerance) of both ends, else the middle of the two ends,
+/// each arc then refitted through it with its centre moved along the new chord's bisector as little as
+/// possible. `prev` and `next` may be the same element (a loop of one): it is closed on itself.
+void joinEnds(Element& prev, Element& next, double reach);
+
 /// Winding number of a closed loop about a point p not on it (exact for lines and arcs, curves are
 /// sampled at 64 points per knot span).
 int windingNumber(const Loop& loop, Vec2 p);

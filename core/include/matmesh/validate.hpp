@@ -10,8 +10,9 @@ namespace matmesh {
 
 /// Tolerances relative to the bounding-box diagonal of the input (DESIGN.md).
 struct Tolerances {
-  double gap = 1e-6;       // largest gap closed when chaining elements into loops
-  double zero = 1e-9;      // elements shorter than this are dropped with a warning
+  double gap = 1e-6;       // the join tolerance: end points closer are joined, elements shorter are
+                           // dropped by tidy, loops closer touch
+  double zero = 1e-9;      // degenerate: shorter elements, smaller radii (and areas below its square)
   double curve = 1e-4;     // curve approximation (approximate.hpp)
 };
 
@@ -31,9 +32,16 @@ struct Issue {
 };
 
 /// Checks a shape: finite coordinates, coordinates representable at the tolerances (not too large, not
-/// too tiny), closed loops, no zero-length elements, no self-intersecting loop, no loops crossing or
-/// touching each other, every hole inside the outer loop and outside the other holes, nonzero area.
-/// Zero-length elements and small gaps are errors here: run `tidy` first. Runs in O(n log n) for n elements via a sweep over element boxes.
+/// too tiny), closed loops, no zero-length elements, no degenerate loop (one that has fewer than three
+/// elements longer than tol.gap, or two with an arc or a curve), no self-intersecting loop, no loops
+/// crossing or touching each other (within tol.gap), every hole inside the outer loop and outside the
+/// other holes, nonzero area. Two elements of a loop with only elements no longer than tol.gap between
+/// them are adjacent in effect; adjacent elements may come within the tolerance of each other near their
+/// common vertex: within 16 tol.gap of it, and at a sharp corner or a cusp as far out as both stay within
+/// the tolerance of the other before parting (touching there, not crossing: curves that cross there,
+/// however closely, are a self-intersection).
+/// Zero-length elements and small gaps are errors here: run `tidy` first. Runs in O(n log n) for n
+/// elements via a sweep over element boxes.
 std::vector<Issue> validate(const Shape& shape, const Tolerances& tol = {});
 
 /// The loop-level checks of `validate` on loose loops (before they are sorted into regions): finite,
@@ -42,12 +50,14 @@ std::vector<Issue> validate(const Shape& shape, const Tolerances& tol = {});
 /// Issue::loop indexes `loops`.
 std::vector<Issue> validateLoops(const std::vector<Loop>& loops, double diagonal, const Tolerances& tol = {});
 
-/// Tidies a shape before validation: drops elements shorter than tol.zero·diagonal and closes joints
-/// whose gap is below tol.gap·diagonal exactly (the next element starts where the previous ends).
+/// Tidies a shape before validation: drops elements shorter than the join tolerance tol.gap·diagonal
+/// (a run of them only while it stays within the tolerance of where it began; a loop of nothing but
+/// short elements is left whole for validate to reject) and closes the joints their drop leaves and
+/// those whose gap is within the tolerance exactly, with joinEnds (arc end points stay on their circles).
 /// Returns a warning per dropped element.
 std::vector<Issue> tidy(Shape& shape, const Tolerances& tol = {});
 
-/// The same for loose loops (Issue::loose set); loops that lose every element are left empty.
+/// The same for loose loops (Issue::loose set).
 std::vector<Issue> tidy(std::vector<Loop>& loops, double diagonal, const Tolerances& tol = {});
 
 bool hasErrors(const std::vector<Issue>& issues);

@@ -209,16 +209,6 @@ Element ellipseFrom(const Fields& f, int sign, const std::string& name, const Re
   return ellipticalArc(c, major, minor, t0, sweep);
 }
 
-// The end of the last element moved onto the start of the first (a gap below tolerance).
-void closeExactly(std::vector<Element>& chain) {
-  const Vec2 start = startPoint(chain.front());
-  Element& last = chain.back();
-  if (auto* l = std::get_if<Line>(&last)) l->b = start;
-  if (auto* a = std::get_if<Arc>(&last); a && !(chain.size() == 1 && a->isFullCircle())) a->end = start;
-  if (auto* c = std::get_if<Nurbs>(&last); c && c->knots.back() == c->knots[c->points.size()])
-    c->points.back() = start;
-}
-
 // The elements of one model-space entity, end to end in the entity's order (empty when it is skipped,
 // counted in `skipped` by reason).
 std::vector<Element> entityElements(const File& file, const DimeEntity& d, const std::string& name,
@@ -348,15 +338,18 @@ Drawing readDxf(std::string_view text, const std::string& name, const Tolerances
     throw Error(name + ": the drawing (extent " + std::to_string(box.diagonal()) +
                 ") is too small for its distance from the origin (" + std::to_string(magnitude) + ")");
 
-  // Entities that close on themselves are loops; chained loops get no origin (they have many).
+  // Entities that close on themselves are loops, unless they fit within the gap of one point (left to
+  // chainLoops, which drops them); chained loops get no origin (they have many).
   std::vector<Element> loose;
   std::vector<std::string> loose_origins;
   for (auto& chain : chains) {
     auto& es = chain.elements;
-    const bool closes = distance(startPoint(es.front()), endPoint(es.back())) <= gap &&
+    double len = 0;
+    for (const Element& e : es) len += length(e);
+    const bool closes = distance(startPoint(es.front()), endPoint(es.back())) <= gap && len > 2 * gap &&
                         (es.size() > 1 || kindOf(es.front()) != ElementKind::Line);
     if (closes) {
-      closeExactly(es);
+      joinEnds(es.back(), es.front(), gap);
       drawing.loops.push_back(Loop{std::move(es)});
       drawing.loop_origins.push_back(chain.origin);
     } else {
@@ -365,7 +358,7 @@ Drawing readDxf(std::string_view text, const std::string& name, const Tolerances
     }
   }
   if (!loose.empty()) {
-    std::vector<Loop> chained = chainLoops(std::move(loose), gap, name, &loose_origins);
+    std::vector<Loop> chained = chainLoops(std::move(loose), gap, name, &loose_origins, &drawing.warnings);
     drawing.loop_origins.insert(drawing.loop_origins.end(), chained.size(), "");
     drawing.loops.insert(drawing.loops.end(), chained.begin(), chained.end());
   }

@@ -120,7 +120,8 @@ Drawing readPoly(std::string_view text, const std::string& name, const Tolerance
   Box box;
   for (const auto& [id, p] : vertex) box.add(p);
   Drawing d;
-  std::vector<Loop> loops = chainLoops(std::move(segments), tol.gap * box.diagonal(), name, &origins);
+  std::vector<Loop> loops =
+      chainLoops(std::move(segments), tol.gap * box.diagonal(), name, &origins, &d.warnings);
 
   // Faces of the nesting tree: face k is inside loop k and outside its children. The innermost loop
   // around a hole point marks its face void; a loop stays only where material differs across it.

@@ -1,5 +1,6 @@
 // Reading a file by extension, chaining loose elements into loops, and the load pipeline
-// (read → tidy: drop zero-length elements, close tiny gaps → validate loops → sort into regions → validate regions).
+// (read → tidy: drop elements shorter than the join tolerance, close tiny gaps → validate loops → sort into
+// regions → validate regions).
 #include <matmesh/io.hpp>
 
 #include <algorithm>
@@ -57,13 +58,14 @@ std::string readFile(const std::string& path) {
 }
 
 std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const std::string& name,
-                             const std::vector<std::string>* origins) {
+                             const std::vector<std::string>* origins, std::vector<std::string>* warnings) {
   const size_t n = elements.size();
   auto origin = [&](size_t i) {
     return origins && i < origins->size() ? " (" + (*origins)[i] + ")" : std::string();
   };
-  // Cluster the 2n end points: points closer than `gap` become one vertex. A hash grid with cells of
-  // size `gap` finds candidates in the 3x3 neighbourhood.
+  // The 2n end points fall into vertices: points closer than `gap` are one vertex, and so, transitively,
+  // are points joined through others (a short element's two ends and whatever meets them). A hash grid
+  // with cells of size `gap` finds the candidates in the 3x3 neighbourhood; union-find joins them.
   const double cell = gap > 0 ? gap : 1.0;
   struct Key {
     long long x, y;
@@ -77,8 +79,12 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
     }
   };
   std::unordered_map<Key, std::vector<int>, KeyHash> grid;
-  std::vector<Vec2> vertex_point;
-  std::vector<int> end_vertex(2 * n);  // 2i: start of element i, 2i+1: its end
+  std::vector<Vec2> point(2 * n);  // 2i: start of element i, 2i+1: its end
+  std::vector<int> root(2 * n);
+  auto find = [&](int k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
   for (size_t k = 0; k < 2 * n; ++k) {
     const Vec2 p = k % 2 == 0 ? startPoint(elements[k / 2]) : endPoint(elements[k / 2]);
     if (!isFinite(p)) throw Error(name + ": element end point is not finite" + origin(k / 2));
@@ -86,38 +92,51 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
     if (!(std::abs(kx) < 1e18 && std::abs(ky) < 1e18))
       throw Error(name + ": coordinates too large for the gap tolerance at " + fmt(p) + origin(k / 2));
     const Key key{static_cast<long long>(kx), static_cast<long long>(ky)};
-    int found = -1;
-    double best = gap;
+    point[k] = p;
+    root[k] = static_cast<int>(k);
     for (long long dx = -1; dx <= 1; ++dx)
       for (long long dy = -1; dy <= 1; ++dy) {
         auto it = grid.find({key.x + dx, key.y + dy});
         if (it == grid.end()) continue;
-        for (int v : it->second) {
-          const double d = distance(p, vertex_point[v]);
-          if (d <= best) best = d, found = v;
-        }
+        for (int j : it->second)
+          if (distance(p, point[j]) <= gap) root[find(j)] = find(static_cast<int>(k));
       }
-    if (found < 0) {
-      found = static_cast<int>(vertex_point.size());
-      vertex_point.push_back(p);
-      grid[key].push_back(found);
+    grid[key].push_back(static_cast<int>(k));
+  }
+  std::vector<int> end_vertex(2 * n);
+  for (size_t k = 0; k < 2 * n; ++k) end_vertex[k] = find(static_cast<int>(k));
+  std::vector<std::vector<int>> ends_at(2 * n);
+  for (size_t k = 0; k < 2 * n; ++k) ends_at[end_vertex[k]].push_back(static_cast<int>(k));
+  // An element whose two ends are one vertex and that fits within the gap of one point is degenerate:
+  // dropped, its neighbours meet at that vertex. A longer one is a loop by itself (a near-full arc).
+  std::vector<bool> dropped(n, false);
+  for (size_t i = 0; i < n; ++i) {
+    const int v = end_vertex[2 * i];
+    const double len = length(elements[i]);
+    if (v != end_vertex[2 * i + 1] || !(len <= 2 * gap)) continue;
+    dropped[i] = true;
+    std::erase_if(ends_at[v], [&](int k) { return static_cast<size_t>(k / 2) == i; });
+    if (warnings) {
+      std::ostringstream w;
+      w.precision(6);
+      w << "dropped a degenerate " << kindName(kindOf(elements[i])) << " (length " << len
+        << ", its ends within the join tolerance of one point)" << origin(i);
+      warnings->push_back(w.str());
     }
-    end_vertex[k] = found;
   }
   // Each vertex must join exactly two element ends.
-  std::vector<std::vector<int>> ends_at(vertex_point.size());
-  for (size_t k = 0; k < 2 * n; ++k) ends_at[end_vertex[k]].push_back(static_cast<int>(k));
   for (size_t v = 0; v < ends_at.size(); ++v) {
     if (ends_at[v].size() == 1)
-      throw Error(name + ": open loop: the end point " + fmt(vertex_point[v]) +
+      throw Error(name + ": open loop: the end point " + fmt(point[v]) +
                   " meets no other element within the gap tolerance " + std::to_string(gap) +
                   origin(ends_at[v][0] / 2));
     if (ends_at[v].size() > 2)
-      throw Error(name + ": " + std::to_string(ends_at[v].size()) + " elements meet at " + fmt(vertex_point[v]) +
+      throw Error(name + ": " + std::to_string(ends_at[v].size()) + " elements meet at " + fmt(point[v]) +
                   " (a loop may not branch)" + origin(ends_at[v][0] / 2));
   }
-  // Walk the loops, reversing elements so that each starts where the previous one ends.
-  std::vector<bool> used(n, false);
+  // Walk the loops, reversing elements so that each starts where the previous one ends, then join the
+  // ends at each vertex exactly (joinEnds keeps arc end points on their circles).
+  std::vector<bool> used = dropped;
   std::vector<Loop> loops;
   for (size_t first = 0; first < n; ++first) {
     if (used[first]) continue;
@@ -126,18 +145,16 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
     bool forward = true;
     while (!used[cur]) {
       used[cur] = true;
-      Element e = forward ? elements[cur] : reversed(elements[cur]);
-      const int from = end_vertex[2 * cur + (forward ? 0 : 1)];
+      loop.elements.push_back(forward ? elements[cur] : reversed(elements[cur]));
       const int to = end_vertex[2 * cur + (forward ? 1 : 0)];
-      setStartPoint(e, vertex_point[from]);
-      setEndPoint(e, vertex_point[to]);
-      loop.elements.push_back(std::move(e));
       const auto& at = ends_at[to];
       const int here = static_cast<int>(2 * cur + (forward ? 1 : 0));
       const int other = at[0] == here ? at[1] : at[0];
       cur = static_cast<size_t>(other / 2);
       forward = other % 2 == 0;
     }
+    auto& es = loop.elements;
+    for (size_t k = 0; k < es.size(); ++k) joinEnds(es[k], es[(k + 1) % es.size()], 2 * gap);
     loops.push_back(std::move(loop));
   }
   return loops;

@@ -90,12 +90,6 @@ struct Style {
   bool filled = true;
 };
 
-void snapEnd(Element& e, Vec2 p) {
-  if (auto* l = std::get_if<Line>(&e)) l->b = p;
-  else if (auto* a = std::get_if<Arc>(&e)) a->end = p;
-  else std::get<Nurbs>(e).points.back() = p;
-}
-
 std::string formatted(double v) {
   std::ostringstream s;
   s.precision(6);
@@ -368,7 +362,7 @@ class SvgReader {
       const Vec2 s = startPoint(elements.front()), e = endPoint(elements.back());
       if (e != s) {
         const double d = distance(e, s);
-        if (d <= gap) snapEnd(elements.back(), s);
+        if (d <= gap) joinEnds(elements.back(), elements.front(), gap);
         else if (p.path.closed) elements.push_back(Line{e, s});
         else
           fail(SyntaxError{"open subpath (its end is " + formatted(d) + " from its start)", p.path.column},

@@ -5,7 +5,9 @@
 #include "../geometry/box_grid.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
+#include <optional>
 
 namespace matmesh {
 namespace {
@@ -50,7 +52,75 @@ double subtendedAngle(const Element& e, Vec2 p) {
   return chord(l.a, l.b);
 }
 
+// An arc's end point counts as on its circle within a few rounding errors of the coordinates.
+bool onCircle(const Arc& a, Vec2 p) {
+  const double scale = std::max({std::abs(a.center.x), std::abs(a.center.y), a.radius});
+  return std::abs(distance(p, a.center) - a.radius) <= 16 * std::numeric_limits<double>::epsilon() * scale;
+}
+
+// Moves one end of an arc to p. Off the circle, the centre moves to the nearest point of the new
+// chord's perpendicular bisector, so that both ends lie on the refitted circle; the sense stays.
+void moveArcEnd(Arc& a, Vec2 p, bool at_start) {
+  if (a.isFullCircle()) a.start = a.end = p;
+  else (at_start ? a.start : a.end) = p;
+  if (onCircle(a, p)) return;
+  if (a.isFullCircle()) {
+    a.radius = distance(a.center, p);
+    return;
+  }
+  const Vec2 mid = 0.5 * (a.start + a.end), n = perpLeft(a.end - a.start);
+  a.center = mid + n * (dot(a.center - mid, n) / dot(n, n));
+  a.radius = distance(a.center, a.start);
+}
+
+// Where the circles of two arcs meet nearest the middle of p and q, when that is within `reach` of both.
+std::optional<Vec2> circlesMeet(const Arc& a, const Arc& b, Vec2 p, Vec2 q, double reach) {
+  const Vec2 d = b.center - a.center;
+  const double D = norm(d);
+  if (!(D > 0)) return std::nullopt;
+  const Vec2 u = d / D;
+  const double x = 0.5 * (D + (a.radius - b.radius) * (a.radius + b.radius) / D);
+  const double h2 = (a.radius - x) * (a.radius + x);
+  if (!(h2 >= 0)) return std::nullopt;
+  const Vec2 m = a.center + x * u, off = std::sqrt(h2) * perpLeft(u), mid = 0.5 * (p + q);
+  const Vec2 best = distance(m + off, mid) <= distance(m - off, mid) ? m + off : m - off;
+  if (distance(best, p) <= reach && distance(best, q) <= reach) return best;
+  return std::nullopt;
+}
+
+void moveEnd(Element& e, Vec2 p, bool at_start) {
+  if ((at_start ? startPoint(e) : endPoint(e)) == p) return;
+  if (auto* a = std::get_if<Arc>(&e)) moveArcEnd(*a, p, at_start);
+  else if (at_start) setStartPoint(e, p);
+  else setEndPoint(e, p);
+}
+
 }  // namespace
+
+void joinEnds(Element& prev, Element& next, double reach) {
+  const Vec2 p = endPoint(prev), q = startPoint(next);
+  if (p == q) return;
+  const auto* ap = std::get_if<Arc>(&prev);
+  const auto* an = std::get_if<Arc>(&next);
+  if (&prev == &next) {  // a loop of one element: an arc becomes the full circle
+    moveEnd(prev, q, false);
+    return;
+  }
+  // The joint stays where the more constrained element ends: an arc, then a curve (moving its end
+  // means clamping it and changing a control point), then a line.
+  Vec2 joint = q;
+  if (ap && an) {
+    // Where the circles meet (tangent arcs joined across a dropped line meet there at a slight convex
+    // angle); for circles that (nearly) coincide, an end already on both.
+    if (const auto meet = circlesMeet(*ap, *an, p, q, reach)) joint = *meet;
+    else if (onCircle(*an, p)) joint = p;
+    else if (!onCircle(*ap, q)) joint = 0.5 * (p + q);
+  } else if (ap || (!an && kindOf(prev) == ElementKind::Curve && kindOf(next) == ElementKind::Line)) {
+    joint = p;
+  }
+  moveEnd(prev, joint, false);
+  moveEnd(next, joint, true);
+}
 
 double Loop::signedArea() const {
   if (elements.empty()) return 0;

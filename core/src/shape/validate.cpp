@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -37,17 +39,20 @@ struct Piece {
   int index;            // position in the loop's piece sequence
   const Element* geom;  // the loop's own line or arc, or a line of a flattened curve
   Box box;
+  double t0 = 0, t1 = 0;  // a flattened curve's line: the curve's parameters at its ends
 };
 
-// Lines within `tol` of the curve (recursive midpoint test on the chord, depth-limited).
-void flatten(const Nurbs& c, double ta, double tb, Vec2 pa, Vec2 pb, double tol, int depth, std::vector<Vec2>& out) {
+// Lines within `tol` of the curve (recursive midpoint test on the chord, depth-limited), as the
+// parameters and points of their ends after (ta, pa).
+void flatten(const Nurbs& c, double ta, double tb, Vec2 pa, Vec2 pb, double tol, int depth,
+             std::vector<std::pair<double, Vec2>>& out) {
   const double tm = 0.5 * (ta + tb);
   const Vec2 pm = c.at(tm);
   const Vec2 q1 = c.at(0.5 * (ta + tm)), q2 = c.at(0.5 * (tm + tb));
   const double dev = std::max({distanceToSegment(pm, pa, pb), distanceToSegment(q1, pa, pb),
                                distanceToSegment(q2, pa, pb)});
   if (depth >= 18 || (dev <= tol && depth >= 2)) {
-    out.push_back(pb);
+    out.emplace_back(tb, pb);
     return;
   }
   flatten(c, ta, tm, pa, pm, tol, depth + 1, out);
@@ -61,13 +66,15 @@ void piecesOf(const Loop& loop, int loop_index, double flat_tol, std::deque<Elem
     const Element& e = loop.elements[i];
     if (const auto* c = std::get_if<Nurbs>(&e)) {
       const auto br = c->spanBreaks();
-      std::vector<Vec2> pts{c->at(c->t0())};
-      for (size_t s = 0; s + 1 < br.size(); ++s) flatten(*c, br[s], br[s + 1], c->at(br[s]), c->at(br[s + 1]), flat_tol, 0, pts);
-      pts.back() = c->at(c->t1());
+      std::vector<std::pair<double, Vec2>> pts{{c->t0(), c->at(c->t0())}};
+      for (size_t s = 0; s + 1 < br.size(); ++s)
+        flatten(*c, br[s], br[s + 1], c->at(br[s]), c->at(br[s + 1]), flat_tol, 0, pts);
+      pts.back().second = c->at(c->t1());
       for (size_t k = 0; k + 1 < pts.size(); ++k) {
-        if (pts[k] == pts[k + 1]) continue;
-        flat.push_back(Line{pts[k], pts[k + 1]});
-        out.push_back({loop_index, static_cast<int>(i), 0, &flat.back(), boundingBox(flat.back())});
+        if (pts[k].second == pts[k + 1].second) continue;
+        flat.push_back(Line{pts[k].second, pts[k + 1].second});
+        out.push_back({loop_index, static_cast<int>(i), 0, &flat.back(), boundingBox(flat.back()), pts[k].first,
+                       pts[k + 1].first});
       }
     } else {
       out.push_back({loop_index, static_cast<int>(i), 0, &e, boundingBox(e)});
@@ -104,20 +111,27 @@ void lineCircleHits(const Line& l, const Arc& a, std::vector<Candidate>& out) {
   for (double t : {(-B - sq) / (2 * A), (-B + sq) / (2 * A)}) {
     if (t < 0 || t > 1) continue;
     const Vec2 p = l.a + t * d;
-    if (onArc(a, p)) out.push_back({p, 0.0, false, transversal});
+    if (onArc(a, p)) out.push_back({p, distanceTo(a, p), false, transversal});
   }
 }
 
+// Intersection points of two circles, each kept with its true distance to both arcs. Circles that
+// (nearly) coincide have no well-defined intersection points (the formula then gives points far off
+// both circles): their arcs overlap exactly when an end point of one lies on the other, which the end
+// point candidates find.
 void circleCircleHits(const Arc& a, const Arc& b, std::vector<Candidate>& out) {
   const Vec2 d = b.center - a.center;
   const double D = norm(d);
-  if (D == 0 || D > a.radius + b.radius || D < std::abs(a.radius - b.radius)) return;
-  const double x = (D * D + a.radius * a.radius - b.radius * b.radius) / (2 * D);
-  const double h = std::sqrt(std::max(0.0, a.radius * a.radius - x * x));
+  const bool apart = D > a.radius + b.radius || D < std::abs(a.radius - b.radius);
+  if (D <= 1e-9 * std::max(a.radius, b.radius) || apart) return;
+  const double x = 0.5 * (D + (a.radius - b.radius) * (a.radius + b.radius) / D);
+  const double h = std::sqrt(std::max(0.0, (a.radius - x) * (a.radius + x)));
   const Vec2 u = d / D, m = a.center + x * u;
   for (double s : {-1.0, 1.0}) {
     const Vec2 p = m + s * h * perpLeft(u);
-    if (onArc(a, p) && onArc(b, p)) out.push_back({p, 0.0, false, h > 1e-9 * std::min(a.radius, b.radius)});
+    const bool transversal = h > 1e-9 * std::min(a.radius, b.radius);
+    if (onArc(a, p) && onArc(b, p))
+      out.push_back({p, std::max(distanceTo(a, p), distanceTo(b, p)), false, transversal});
   }
 }
 
@@ -135,7 +149,9 @@ std::vector<Candidate> closestCandidates(const Element& a, const Element& b) {
     const double den = cross(r, s);
     if (den != 0) {
       const double t = cross(lb->a - la->a, s) / den, u = cross(lb->a - la->a, r) / den;
-      if (t >= 0 && t <= 1 && u >= 0 && u <= 1) c.push_back({la->a + t * r, 0.0, false, t > 0 && t < 1 && u > 0 && u < 1});
+      const Vec2 p = la->a + t * r;
+      if (t >= 0 && t <= 1 && u >= 0 && u <= 1)
+        c.push_back({p, distanceToSegment(p, lb->a, lb->b), false, t > 0 && t < 1 && u > 0 && u < 1});
     }
   } else if ((la && ab) || (aa && lb)) {
     const Line& l = la ? *la : *lb;
@@ -163,11 +179,32 @@ std::vector<Candidate> closestCandidates(const Element& a, const Element& b) {
   return c;
 }
 
-// Where two pieces come within eps of each other, away from the vertices they share. Adjacent pieces
-// of a loop meet at their common end point by construction and may stay close to each other near it
-// at a sharp corner, which is legitimate; for them only crossings and end points lying on the other
-// piece (an overlap) count.
-std::optional<Candidate> contact(const Piece& p, const Piece& q, double eps, const std::vector<Vec2>& shared) {
+// Whether two pieces of a loop cross where the curves they stand for do: lines and arcs are exact, a
+// flattened curve's line (within 0.1 eps of the curve) is flattened again over its stretch within
+// `tol`, since two curves closer to each other than the flattening may have lines that cross.
+bool crossesExactly(const Piece& p, const Piece& q, const Loop& loop, double tol) {
+  auto refined = [&](const Piece& piece) {
+    const auto* c = std::get_if<Nurbs>(&loop.elements[piece.element]);
+    if (!c) return std::vector<Element>{*piece.geom};
+    std::vector<std::pair<double, Vec2>> pts{{piece.t0, c->at(piece.t0)}};
+    flatten(*c, piece.t0, piece.t1, pts[0].second, c->at(piece.t1), tol, 0, pts);
+    std::vector<Element> lines;
+    for (size_t k = 0; k + 1 < pts.size(); ++k)
+      if (pts[k].second != pts[k + 1].second) lines.push_back(Line{pts[k].second, pts[k + 1].second});
+    return lines;
+  };
+  const std::vector<Element> a = refined(p), b = refined(q);
+  for (const Element& ea : a)
+    for (const Element& eb : b)
+      for (const Candidate& c : closestCandidates(ea, eb))
+        if (c.crossing) return true;
+  return false;
+}
+
+// Where two pieces come closest within eps of each other, leaving out the candidates `exempt` explains
+// (near a vertex the pieces share).
+template <class Exempt>
+std::optional<Candidate> contact(const Piece& p, const Piece& q, double eps, const Exempt& exempt) {
   std::optional<Candidate> best;
   // Most candidate pairs are two lines far apart: reject them cheaply first.
   const auto* lp = std::get_if<Line>(p.geom);
@@ -176,15 +213,57 @@ std::optional<Candidate> contact(const Piece& p, const Piece& q, double eps, con
       distanceToSegment(lq->a, lp->a, lp->b) > eps && distanceToSegment(lq->b, lp->a, lp->b) > eps &&
       distanceToSegment(lp->a, lq->a, lq->b) > eps && distanceToSegment(lp->b, lq->a, lq->b) > eps)
     return best;
-  const double keep_away = 16 * eps;
   for (const Candidate& c : closestCandidates(*p.geom, *q.geom)) {
-    if (c.d > eps || (c.critical && !shared.empty())) continue;
-    bool near_shared = false;
-    for (Vec2 v : shared) near_shared = near_shared || distance(c.p, v) <= keep_away;
-    if (near_shared) continue;
+    if (c.d > eps || exempt(c)) continue;
     if (!best || c.d < best->d || (c.d == best->d && c.crossing && !best->crossing)) best = c;
   }
   return best;
+}
+
+// Two elements a and b of a loop that follow each other directly, or with only elements shorter than
+// the touching tolerance between them (at most kMaxChain), are adjacent in effect: the end of a, the
+// short chain and the start of b are their common vertex. Near it they may come as close as they like,
+// and at a sharp corner or a cusp they stay within the tolerance of each other for a while.
+constexpr int kMaxChain = 64;
+
+bool linked(const std::vector<bool>& short_element, int a, int b) {
+  const int n = static_cast<int>(short_element.size());
+  int between = 0;
+  for (int k = (a + 1) % n; k != b; k = (k + 1) % n)
+    if (!short_element[k] || ++between > kMaxChain) return false;
+  return true;
+}
+
+// How far from their common vertex the linked elements a and b stay within the touching tolerance of
+// each other, as at a sharp corner or a cusp: walking out from the vertex along each (at distances
+// growing geometrically, 8 steps an octave), the distance to the other side (the other element and the
+// short chain) must exceed 1.5 eps (clear of the flattened pieces, within 0.1 eps of their curves)
+// before the element ends, the walk moving away from the vertex all along. Returns the smaller of the
+// two walks' distances from the vertex there, or 0 when either fails: an element that ends still
+// within the tolerance of the other, or turns back, touches it rather than leaving a corner.
+double cornerRadius(const Loop& loop, int a, int b, double eps) {
+  const int n = static_cast<int>(loop.elements.size());
+  std::vector<const Element*> beside_a{&loop.elements[b]}, beside_b{&loop.elements[a]};
+  for (int k = (a + 1) % n; k != b; k = (k + 1) % n) {
+    beside_a.push_back(&loop.elements[k]);
+    beside_b.push_back(&loop.elements[k]);
+  }
+  auto walk = [&](const Element& e, bool from_end, const std::vector<const Element*>& other) {
+    const Vec2 vertex = from_end ? endPoint(e) : startPoint(e);
+    double last_rho = 0;
+    for (int k = 320; k >= 0; --k) {
+      const double u = std::exp2(-k / 8.0);
+      const Vec2 z = pointAt(e, from_end ? 1 - u : u);
+      const double rho = distance(z, vertex);
+      if (rho < last_rho - 1e-3 * eps) return 0.0;  // the slack: rounding of coordinates far from 0
+      double gap = std::numeric_limits<double>::infinity();
+      for (const Element* o : other) gap = std::min(gap, distanceTo(*o, z));
+      if (gap > 1.5 * eps) return rho;
+      last_rho = rho;
+    }
+    return 0.0;
+  };
+  return std::min(walk(loop.elements[a], true, beside_a), walk(loop.elements[b], false, beside_b));
 }
 
 std::string loopName(int loop, bool loose) {
@@ -255,13 +334,15 @@ void checkElements(const Loop& loop, int li, bool loose, double diagonal, const 
 }
 
 // Crossing and touching between any two pieces of any loops; candidate pairs come from a grid of
-// piece boxes grown by eps.
+// piece boxes grown by eps. Within a loop, contacts that a common vertex explains are left out: those
+// within 16 eps of it, and those within the reach of the corner it makes (cornerRadius).
 void checkContacts(const std::vector<const Loop*>& loops, bool loose, double diagonal, const Tolerances& tol,
                    std::vector<Issue>& out) {
-  const double eps = tol.gap * diagonal;
+  const double eps = tol.gap * diagonal, near = 16 * eps;
   std::vector<Piece> pieces;
   std::deque<Element> flat;
   std::vector<int> piece_count(loops.size());
+  std::vector<std::vector<bool>> short_element(loops.size());
   size_t total = 0;
   for (const Loop* l : loops) total += l->elements.size();
   pieces.reserve(total);
@@ -269,7 +350,15 @@ void checkContacts(const std::vector<const Loop*>& loops, bool loose, double dia
     const size_t before = pieces.size();
     piecesOf(*loops[l], static_cast<int>(l), 0.1 * eps, flat, pieces);
     piece_count[l] = static_cast<int>(pieces.size() - before);
+    for (const Element& e : loops[l]->elements) short_element[l].push_back(length(e) <= eps);
   }
+  std::map<std::tuple<int, int, int>, double> radius_of;  // (loop, a, b) → cornerRadius, when needed
+  auto corner = [&](int l, int a, int b) {
+    const auto key = std::make_tuple(l, a, b);
+    auto it = radius_of.find(key);
+    if (it == radius_of.end()) it = radius_of.emplace(key, cornerRadius(*loops[l], a, b, eps)).first;
+    return it->second;
+  };
   Box all;
   for (const Piece& p : pieces) all.add(p.box);
   BoxGrid grid(all, pieces.size(), eps);
@@ -278,17 +367,46 @@ void checkContacts(const std::vector<const Loop*>& loops, bool loose, double dia
     else grid.insert(static_cast<int>(k), pieces[k].box);
   }
   grid.finish();
-  grid.forEachOverlappingPair([&](int a, int b) {
-    const Piece& p = pieces[a];
-    const Piece& q = pieces[b];
-    std::vector<Vec2> shared;
-    if (p.loop == q.loop) {
+  grid.forEachOverlappingPair([&](int ia, int ib) {
+    const Piece& p = pieces[ia];
+    const Piece& q = pieces[ib];
+    std::optional<Candidate> hit;
+    if (p.loop != q.loop) {
+      hit = contact(p, q, eps, [](const Candidate&) { return false; });
+    } else if (p.element == q.element) {
+      // Pieces of one flattened curve: consecutive ones share an end point.
+      std::vector<Vec2> shared;
       const int m = piece_count[p.loop];
       const int d = (p.index - q.index + m) % m;
       if (d == 1 || m == 2) shared.push_back(startPoint(*p.geom));  // q ends where p starts
       if (d == m - 1 || m == 2) shared.push_back(endPoint(*p.geom));
+      hit = contact(p, q, eps, [&](const Candidate& c) {
+        if (shared.empty()) return false;
+        auto at = [&](Vec2 v) { return distance(c.p, v) <= near; };
+        return c.critical || std::any_of(shared.begin(), shared.end(), at);
+      });
+    } else {
+      const Loop& loop = *loops[p.loop];
+      const int n = static_cast<int>(loop.elements.size());
+      const auto& se = short_element[p.loop];
+      std::vector<std::pair<int, int>> links;
+      if (linked(se, p.element, q.element)) links.emplace_back(p.element, q.element);
+      if (linked(se, q.element, p.element)) links.emplace_back(q.element, p.element);
+      hit = contact(p, q, eps, [&](const Candidate& c) {
+        for (const auto& [a, b] : links) {
+          const Vec2 va = endPoint(loop.elements[a]), vb = startPoint(loop.elements[b]);
+          double from_vertex = std::min(distance(c.p, va), distance(c.p, vb));
+          for (int k = (a + 1) % n; k != b; k = (k + 1) % n)
+            from_vertex = std::min(from_vertex, distance(c.p, endPoint(loop.elements[k])));
+          // Within a corner's reach the two sides coincide at the tolerance: a touch there is the
+          // corner itself, a crossing only when the curves cross (not just their flattening).
+          if (from_vertex <= near) return true;
+          if (from_vertex <= corner(p.loop, a, b) && (!c.crossing || !crossesExactly(p, q, loop, 1e-3 * eps)))
+            return true;
+        }
+        return false;
+      });
     }
-    const auto hit = contact(p, q, eps, shared);
     if (!hit) return true;
     // Name the pair in loop order.
     const Piece& first = std::tie(p.loop, p.element) < std::tie(q.loop, q.element) ? p : q;
@@ -331,6 +449,20 @@ std::vector<Issue> checkLoops(const std::vector<const Loop*>& loops, bool loose,
   }
   checkScale(loops, diagonal, out, loose);
   if (hasErrors(out)) return out;
+  // Elements shorter than the touching tolerance only join their neighbours; what is left must still
+  // bound something (tidy leaves a loop of nothing but short elements whole for this).
+  const double eps = tol.gap * diagonal;
+  for (size_t l = 0; l < loops.size(); ++l) {
+    int lines = 0, others = 0;
+    for (const Element& e : loops[l]->elements)
+      if (length(e) > eps) ++(kindOf(e) == ElementKind::Line ? lines : others);
+    if (lines + others >= 3 || (others > 0 && lines + others == 2) || (others == 1 && lines == 0)) continue;
+    out.push_back(error(static_cast<int>(l), -1, loose,
+                        "degenerate loop: only " + std::to_string(lines + others) +
+                            " of its elements are longer than the join tolerance " + fmtNumber(eps) +
+                            " (a loop needs three, or two with an arc or a curve)"));
+    return out;
+  }
   checkContacts(loops, loose, diagonal, tol, out);
   if (hasErrors(out)) return out;
   for (size_t l = 0; l < loops.size(); ++l)
@@ -341,29 +473,54 @@ std::vector<Issue> checkLoops(const std::vector<const Loop*>& loops, bool loose,
   return out;
 }
 
+// Drops elements shorter than the join tolerance (the touching tolerance of the checks above, so that
+// nothing shorter is left to make its neighbours touch) and joins their neighbours, and closes the
+// joints within the tolerance, with joinEnds. A run of short elements is dropped only while it stays
+// within the tolerance of where it began, so a dense polyline keeps its shape; a loop of nothing but
+// short elements is left whole, for validate to name.
 std::vector<Issue> tidyLoop(Loop& loop, int li, bool loose, double diagonal, const Tolerances& tol) {
+  const double eps = tol.gap * diagonal;
+  const auto& es = loop.elements;
+  const size_t n = es.size();
+  std::vector<double> len(n);
+  std::vector<bool> short_one(n);
+  for (size_t i = 0; i < n; ++i) {
+    const bool closed_curve = startPoint(es[i]) == endPoint(es[i]) && kindOf(es[i]) != ElementKind::Line;
+    len[i] = length(es[i]);
+    short_one[i] = std::isfinite(len[i]) && len[i] <= eps && !(closed_curve && len[i] > 0);
+  }
   std::vector<Issue> warnings;
+  const auto first_kept = std::find(short_one.begin(), short_one.end(), false);
+  const size_t first = static_cast<size_t>(first_kept - short_one.begin());
+  if (first == n) return warnings;
+  // Walk from a kept element, so that no run of short elements straddles the loop's seam.
+  std::vector<bool> keep(n, true);
+  Vec2 run_start = endPoint(es[first]);
+  for (size_t k = 1; k < n; ++k) {
+    const size_t i = (first + k) % n;
+    if (short_one[i] && distance(endPoint(es[i]), run_start) <= eps) keep[i] = false;
+    else run_start = endPoint(es[i]);
+  }
   std::vector<Element> kept;
-  for (size_t i = 0; i < loop.elements.size(); ++i) {
-    const Element& e = loop.elements[i];
-    const bool closed_curve = startPoint(e) == endPoint(e) && kindOf(e) != ElementKind::Line;
-    const double len = length(e);
-    if (std::isfinite(len) && len < tol.zero * diagonal && !(closed_curve && len > 0)) {
-      Issue w = error(li, static_cast<int>(i), loose,
-                      std::string("dropped a zero-length ") + kindName(kindOf(e)) + " (length " + fmtNumber(len) + ")");
-      w.severity = Issue::Severity::Warning;
-      warnings.push_back(std::move(w));
+  std::vector<bool> after_drop;
+  for (size_t i = 0; i < n; ++i) {
+    if (keep[i]) {
+      kept.push_back(es[i]);
+      after_drop.push_back(!keep[(i + n - 1) % n]);
       continue;
     }
-    kept.push_back(e);
+    Issue w = error(li, static_cast<int>(i), loose,
+                    std::string("dropped a ") + kindName(kindOf(es[i])) +
+                        " shorter than the join tolerance (length " + fmtNumber(len[i]) + ")");
+    w.severity = Issue::Severity::Warning;
+    warnings.push_back(std::move(w));
   }
-  // Close joints whose gap is within tolerance, exactly: the next element starts at this one's end.
-  const size_t n = kept.size();
-  for (size_t i = 0; i < n && n > 1; ++i) {
-    const Vec2 end = endPoint(kept[i]);
-    Element& next = kept[(i + 1) % n];
-    if (startPoint(next) == end || !(distance(startPoint(next), end) <= tol.gap * diagonal)) continue;
-    setStartPoint(next, end);
+  // A dropped run leaves at most its own extent (<= eps) plus a gap (<= eps) between its neighbours.
+  const size_t m = kept.size();
+  for (size_t j = 0; j < m; ++j) {
+    Element& prev = kept[(j + m - 1) % m];
+    const double gap = distance(endPoint(prev), startPoint(kept[j]));
+    if (gap <= eps || (after_drop[j] && gap <= 2 * eps)) joinEnds(prev, kept[j], eps);
   }
   loop.elements = std::move(kept);
   return warnings;
