@@ -1,8 +1,11 @@
 // The medial axis worker thread (mat_worker.hpp).
 #include "app/mat_worker.hpp"
 
-#include <chrono>
 #include <matmesh/approximate.hpp>
+#include <matmesh/validate.hpp>
+
+#include <algorithm>
+#include <chrono>
 
 namespace matmesh::viewer {
 
@@ -17,7 +20,16 @@ MatResult computeDomains(const MatRequest& request) {
   for (size_t i = 0; i < request.regions.size(); ++i) {
     MatDomain d;
     d.shape = normalize(approximateCurves(request.regions[i], request.curve_tolerance));
-    d.axis = computeMedialAxis(d.shape, params);
+    // Curves crossing within the tolerance stay invalid however finely approximated (as in matmesh
+    // mat); checked only where curves were approximated (the rest is the reader's or the draft's).
+    const auto issues = d.shape == normalize(request.regions[i]) ? std::vector<Issue>{} : validate(d.shape);
+    const auto bad = std::find_if(issues.begin(), issues.end(),
+                                  [](const Issue& is) { return is.severity == Issue::Severity::Error; });
+    if (bad != issues.end()) {
+      d.axis.error = "approximated by arcs: " + bad->message();
+    } else {
+      d.axis = computeMedialAxis(d.shape, params);
+    }
     if (!d.axis.error.empty() && r.error.empty())
       r.error = "region " + std::to_string(i + 1) + ": " + d.axis.error;
     r.domains.push_back(std::move(d));
