@@ -3,10 +3,12 @@
 
 #include <matmesh/curves.hpp>
 #include <matmesh/shape.hpp>
+#include <matmesh/validate.hpp>
 
 #include <limits>
 
 #include <random>
+#include <string>
 #include <vector>
 
 namespace matmesh::test {
@@ -50,6 +52,13 @@ inline std::vector<Vec2> randomStar(std::mt19937& rng, int n, Vec2 c, double r0,
     p.push_back(c + r * Vec2{std::cos(a[i]), std::sin(a[i])});
   }
   return p;
+}
+
+/// The first error validate finds in s, or "".
+inline std::string firstError(const Shape& s) {
+  for (const auto& i : validate(s))
+    if (i.severity == Issue::Severity::Error) return i.message();
+  return "";
 }
 
 }  // namespace matmesh::test

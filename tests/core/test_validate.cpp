@@ -10,12 +10,6 @@ using namespace matmesh::test;
 
 namespace {
 
-std::string firstError(const Shape& s) {
-  for (const auto& i : validate(s))
-    if (i.severity == Issue::Severity::Error) return i.message();
-  return "";
-}
-
 // Independent oracle: a polygon is invalid when two non-adjacent edges come within eps of each other
 // or an edge's far end point lies within eps of its neighbour (a fold back).
 double segmentDistance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {

@@ -21,12 +21,6 @@ using namespace matmesh::test;
 
 namespace {
 
-std::string firstError(const Shape& s) {
-  for (const auto& i : validate(s))
-    if (i.severity == Issue::Severity::Error) return i.message();
-  return "";
-}
-
 // io::load of a file holding `text` (it reads by extension), or the error it throws.
 struct Load {
   io::Loaded loaded;

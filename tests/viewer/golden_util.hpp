@@ -119,4 +119,11 @@ inline void clickAt(std::vector<FrameInput>& script, Vec2 px) {
   script.push_back(pointerAt(px));
 }
 
+/// A closed polygon of lines through p.
+inline Loop polygon(const std::vector<Vec2>& p) {
+  Loop l;
+  for (size_t i = 0; i < p.size(); ++i) l.elements.push_back(Line{p[i], p[(i + 1) % p.size()]});
+  return l;
+}
+
 }  // namespace matmesh::viewer::test

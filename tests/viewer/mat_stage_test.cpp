@@ -18,12 +18,6 @@ using namespace matmesh::viewer::test;
 
 namespace {
 
-Loop polygon(const std::vector<Vec2>& p) {
-  Loop l;
-  for (size_t i = 0; i < p.size(); ++i) l.elements.push_back(Line{p[i], p[(i + 1) % p.size()]});
-  return l;
-}
-
 // A circle drawn as a regular 16-gon: every corner has a material angle of 157.5°.
 Shape polygonCircle() {
   std::vector<Vec2> p;

@@ -17,12 +17,6 @@ using namespace matmesh::viewer::test;
 
 namespace {
 
-Loop polygon(const std::vector<Vec2>& p) {
-  Loop l;
-  for (size_t i = 0; i < p.size(); ++i) l.elements.push_back(Line{p[i], p[(i + 1) % p.size()]});
-  return l;
-}
-
 Shape lShape() { return {polygon({{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}}), {}}; }
 
 // A 12 × 8 rectangle with a 3 × 4 hole off its centre: all three kinds of branch points.
