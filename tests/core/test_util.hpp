@@ -55,10 +55,6 @@ inline std::vector<Vec2> randomStar(std::mt19937& rng, int n, Vec2 c, double r0,
 }
 
 /// The first error validate finds in s, or "".
-inline std::string firstError(const Shape& s) {
-  for (const auto& i : validate(s))
-    if (i.severity == Issue::Severity::Error) return i.message();
-  return "";
-}
+inline std::string firstError(const Shape& s) { return matmesh::firstError(validate(s)); }
 
 }  // namespace matmesh::test

@@ -2,9 +2,7 @@
 #include "app/mat_worker.hpp"
 
 #include <matmesh/approximate.hpp>
-#include <matmesh/validate.hpp>
 
-#include <algorithm>
 #include <chrono>
 
 namespace matmesh::viewer {
@@ -19,14 +17,11 @@ MatResult computeDomains(const MatRequest& request) {
   params.threshold_angle_deg = request.threshold_angle_deg;
   for (size_t i = 0; i < request.regions.size(); ++i) {
     MatDomain d;
-    d.shape = normalize(approximateCurves(request.regions[i], request.curve_tolerance));
-    // Curves crossing within the tolerance stay invalid however finely approximated (as in matmesh
-    // mat); checked only where curves were approximated (the rest is the reader's or the draft's).
-    const auto issues = d.shape == normalize(request.regions[i]) ? std::vector<Issue>{} : validate(d.shape);
-    const auto bad = std::find_if(issues.begin(), issues.end(),
-                                  [](const Issue& is) { return is.severity == Issue::Severity::Error; });
-    if (bad != issues.end()) {
-      d.axis.error = "approximated by arcs: " + bad->message();
+    std::vector<Issue> issues;
+    d.shape = normalize(approximateCurves(request.regions[i], request.curve_tolerance, &issues));
+    // Curves crossing within the tolerance stay invalid however finely approximated (as in matmesh mat).
+    if (const std::string why = firstError(issues); !why.empty()) {
+      d.axis.error = "approximated by arcs: " + why;
     } else {
       d.axis = computeMedialAxis(d.shape, params);
     }

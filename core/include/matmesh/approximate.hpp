@@ -3,6 +3,7 @@
 #pragma once
 
 #include <matmesh/shape.hpp>
+#include <matmesh/validate.hpp>
 
 namespace matmesh {
 
@@ -22,7 +23,11 @@ constexpr double kMinRefinedTolerance = 1e-8;
 /// Every curve of every loop replaced by its approximation; lines and arcs are kept. `tolerance` is
 /// relative to the shape's bounding-box diagonal. A valid shape stays valid: where the approximation
 /// of a spike or a gap narrower than the tolerance would cross itself or touch another loop, the curves
-/// are approximated ten times finer, down to kMinRefinedTolerance.
-Shape approximateCurves(const Shape& shape, double tolerance = kDefaultCurveTolerance);
+/// are approximated ten times finer, down to kMinRefinedTolerance. `issues`, when given, gets what
+/// validate finds in the result where curves were approximated (curves crossing or touching within the
+/// join tolerance stay invalid however finely approximated); a shape without curves is returned as it
+/// is, unchecked.
+Shape approximateCurves(const Shape& shape, double tolerance = kDefaultCurveTolerance,
+                        std::vector<Issue>* issues = nullptr);
 
 }  // namespace matmesh

@@ -62,4 +62,7 @@ std::vector<Issue> tidy(std::vector<Loop>& loops, double diagonal, const Toleran
 
 bool hasErrors(const std::vector<Issue>& issues);
 
+/// The message of the first error among issues, or "" when there is none.
+std::string firstError(const std::vector<Issue>& issues);
+
 }  // namespace matmesh

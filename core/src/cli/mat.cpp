@@ -7,7 +7,6 @@
 #include <matmesh/io.hpp>
 #include <matmesh/mat.hpp>
 #include <matmesh/mat_io.hpp>
-#include <matmesh/validate.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -27,13 +26,12 @@ void runMat(const std::string& input, const std::string& output, const MatParams
   for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
   std::vector<MedialAxis> axes;
   for (size_t k = 0; k < loaded.regions.size(); ++k) {
-    const Shape arcs = approximateCurves(loaded.regions[k], curve_tolerance);
+    std::vector<Issue> issues;
+    const Shape arcs = approximateCurves(loaded.regions[k], curve_tolerance, &issues);
     // Curves that come closer than the tolerance (a self-overlapping cusp in a font) stay invalid
     // however finely they are approximated.
-    for (const Issue& issue : validate(arcs)) {
-      if (issue.severity == Issue::Severity::Error) {
-        throw io::Error(input + ": region " + std::to_string(k + 1) + " approximated by arcs: " + issue.message());
-      }
+    if (const std::string why = firstError(issues); !why.empty()) {
+      throw io::Error(input + ": region " + std::to_string(k + 1) + " approximated by arcs: " + why);
     }
     axes.push_back(computeMedialAxis(arcs, params));
     if (!axes.back().error.empty()) {

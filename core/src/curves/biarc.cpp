@@ -15,7 +15,6 @@
 // equal parts as the biarc's cubic error order predicts, down to a depth limit where the better of
 // biarc and chord is kept.
 #include <matmesh/approximate.hpp>
-#include <matmesh/validate.hpp>
 
 #include <glm/vec3.hpp>
 
@@ -693,7 +692,7 @@ std::vector<Element> approximateCurve(const Nurbs& curve, double tolerance) {
   return out;
 }
 
-Shape approximateCurves(const Shape& shape, double tolerance) {
+Shape approximateCurves(const Shape& shape, double tolerance, std::vector<Issue>* issues) {
   const double diagonal = shape.boundingBox().diagonal();
   auto approximate = [&](double relative) {
     auto loop = [&](const Loop& l) {
@@ -718,14 +717,16 @@ Shape approximateCurves(const Shape& shape, double tolerance) {
       return std::holds_alternative<Nurbs>(e);
     });
   };
-  const bool curves = hasCurves(shape.outer) || std::any_of(shape.holes.begin(), shape.holes.end(), hasCurves);
-  Shape out = approximate(tolerance);
-  if (!curves || hasErrors(validate(shape))) return out;
+  if (!hasCurves(shape.outer) && std::none_of(shape.holes.begin(), shape.holes.end(), hasCurves)) return shape;
   // Arcs within the tolerance of a spike or a gap narrower than it may cross where the curves do not:
-  // ten times finer until the approximation is as valid as the curves.
-  for (double finer = tolerance / 10; hasErrors(validate(out)) && finer >= kMinRefinedTolerance; finer /= 10) {
+  // ten times finer until the approximation is valid (or the curves themselves are not).
+  Shape out = approximate(tolerance);
+  std::vector<Issue> found = validate(out);
+  for (double finer = tolerance / 10; hasErrors(found) && finer >= kMinRefinedTolerance; finer /= 10) {
     out = approximate(finer);
+    found = validate(out);
   }
+  if (issues) *issues = std::move(found);
   return out;
 }
 

@@ -32,7 +32,7 @@ bool amidFeet(const std::vector<MatElement>& el, const DiagramNode& n, double to
   };
   for (int e : n.elements) {
     const MatElement& a = el[e];
-    if (a.kind == MatElement::Kind::Arc && distance(a.center, n.x) <= 8 * tol) {
+    if (a.kind == MatElement::Kind::Arc && distance(a.center, n.x) <= near(tol)) {
       const Arc arc{a.center, a.radius, a.start, a.end, a.ccw};
       for (int k = 0; k <= 8; ++k) add(arc.at(k / 8.0));
     } else {

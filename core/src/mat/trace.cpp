@@ -17,10 +17,10 @@
 //  - the offset stages follow from the radius function afterwards (initial: local minima of r along a
 //    branch; intermediate: fronts merging; final: local maxima), exactly, without simulating fronts.
 // The intrusion query is local: an element that ends the branch at parameter t touches the disc of
-// radius r(t) there, so only elements whose boxes meet the box of the discs swept along the piece
-// travelled so far need testing. The piece grows by doubling until the nearest end found lies within it
-// (a uniform grid over element boxes answers the box queries), which costs about the elements near the
-// branch instead of all of them.
+// radius r(t) there, so only elements near the discs swept along each piece travelled need testing: a
+// disc about the piece's midpoint, or for a long straight piece the capsule of its largest radius
+// about it. Pieces grow by doubling until the nearest end found lies within them (a uniform grid over
+// the elements answers the queries), which costs about the elements near the branch instead of all.
 #include <matmesh/curves.hpp>
 #include <matmesh/mat.hpp>
 
@@ -58,11 +58,6 @@ Box elementBox(const MatElement& e) {
   b.add(e.end);
   return b;
 }
-
-// Pieces of a branch searched for its end are this fraction of the radius long: shorter pieces query
-// tighter discs but more of them (measured on random stars of 1e3 to 2e4 vertices, 0.25 to 2: 1 is
-// fastest, 0.25 a third slower).
-constexpr double kPieceFraction = 1.0;
 
 struct Tracer {
   const std::vector<MatElement>& el;
@@ -391,9 +386,10 @@ struct Tracer {
     };
     if (e.kind == MatElement::Kind::ReflexVertex) return d2(e.center, a, b);
     // Two segments are apart by the distance of one's end point to the other, unless they cross.
-    const double o1 = cross(b - a, e.start - a), o2 = cross(b - a, e.end - a);
-    const double o3 = cross(e.end - e.start, a - e.start), o4 = cross(e.end - e.start, b - e.start);
-    if (((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0))) return 0.0;
+    if (orient(a, b, e.start) * orient(a, b, e.end) < 0 &&
+        orient(e.start, e.end, a) * orient(e.start, e.end, b) < 0) {
+      return 0.0;
+    }
     return std::min({d2(e.start, a, b), d2(e.end, a, b), d2(a, e.start, e.end), d2(b, e.start, e.end)});
   }
 
@@ -599,9 +595,10 @@ struct Tracer {
         consider(a.center, a.radius, -1, false);
       }
     }
-    // Piece by piece from the start, each a fraction of the radius long (of the shorter of the mean
-    // element length and 1e-3 of the diagonal near r = 0), until the pieces searched pass the nearest
-    // end found. An element ending the branch on a piece touches one of the piece's discs, and these
+    // Piece by piece from the start, each at most the radius long (or the shorter of the mean element
+    // length and 1e-3 of the diagonal near r = 0; pieces of 0.25 to 2 radii were measured on random stars
+    // of 1e3 to 2e4 vertices: 1 is fastest, 0.25 a third slower), until the pieces searched pass the
+    // nearest end found. An element ending the branch on a piece touches one of the piece's discs, and these
     // all lie in one disc about the piece's midpoint, a little wider than the radius there, whose box
     // is queried: the query follows the union of the discs, which holds no element, instead of its
     // box, which can hold most of a shape.
@@ -617,8 +614,8 @@ struct Tracer {
     const double r_floor = std::min(-near(), e.bis.r(e.bis.curve, t0) - near());
     int pieces = 0;
     for (double done = 0.0; done < best && done < s_max; ++pieces) {
-      // Pieces are at least kPieceFraction min_length long where the curve is finite: only a numerical fault
-      // could make them shrink without end.
+      // Pieces are at least min_length / 2 long where the curve is finite: only a numerical fault could
+      // make them shrink without end.
       if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
                                           std::to_string(left) + " does not advance", x0);
       const double ta = t0 + dir * done;
@@ -631,13 +628,14 @@ struct Tracer {
         if (best > done) best = std::numeric_limits<double>::infinity();
         break;
       }
-      if (const double ds = std::min(grow, s_max - done); straight && ds > 0 && grow > 2 * std::max(r_at, min_length)) {
+      const double ds_straight = std::min(grow, s_max - done);
+      if (straight && ds_straight > 0 && grow > 2 * std::max(r_at, min_length)) {
         // A straight piece longer than twice its radius: every disc along it lies within the capsule
         // of its largest radius about it, so the piece may be far longer than the radius (a branch
         // down a narrow wedge runs a long way at a small radius) and still query only the elements
         // next to it. Shorter pieces query the disc about their midpoint, a cheaper test.
         grow *= 2;
-        const double tb = ta + dir * ds;
+        const double tb = ta + dir * ds_straight;
         const Vec2 pa = e.bis.curve.at(ta), pb = e.bis.curve.at(tb);
         const double radius = std::max(largestRadius(e.bis, ta, tb), 0.0) + near();
         index.queryCapsule(pa, pb, radius, [&](int g) {
@@ -647,11 +645,11 @@ struct Tracer {
           }
           return true;
         });
-        done += ds;
+        done += ds_straight;
         continue;
       }
       const double ra = std::max(r_at, 0.0);
-      const double target = std::min(std::max(ra, min_length) * kPieceFraction, grow);
+      const double target = std::min(std::max(ra, min_length), grow);
       grow *= 2;
       double ds = e.bis.curve.kind == MaCurve::Kind::Line ? target : target / std::max(e.bis.curve.rho(ta), 1e-300);
       ds = std::min(ds, s_max - done);

@@ -549,6 +549,13 @@ bool hasErrors(const std::vector<Issue>& issues) {
   return std::any_of(issues.begin(), issues.end(), [](const Issue& i) { return i.severity == Issue::Severity::Error; });
 }
 
+std::string firstError(const std::vector<Issue>& issues) {
+  for (const auto& i : issues) {
+    if (i.severity == Issue::Severity::Error) return i.message();
+  }
+  return "";
+}
+
 std::vector<Issue> validateLoops(const std::vector<Loop>& loops, double diagonal, const Tolerances& tol) {
   std::vector<const Loop*> ptrs;
   for (const auto& l : loops) ptrs.push_back(&l);
