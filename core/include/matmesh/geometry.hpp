@@ -19,7 +19,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// sqrt(x² + y²) where it can neither overflow nor underflow (std::hypot costs several times more, and
+// the medial axis takes millions of distances); hypot beyond.
+inline double norm(Vec2 a) {
+  const double s = a.x * a.x + a.y * a.y;
+  return s < 1e300 && s > 1e-300 ? std::sqrt(s) : std::hypot(a.x, a.y);
+}
 inline double distance(Vec2 a, Vec2 b) { return norm(b - a); }
 inline Vec2 perpLeft(Vec2 a) { return {-a.y, a.x}; }
 inline bool isFinite(Vec2 a) { return std::isfinite(a.x) && std::isfinite(a.y); }

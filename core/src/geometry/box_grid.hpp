@@ -30,7 +30,10 @@ class BoxGrid {
 
   /// Adds box `b` under `id` (ids are small dense integers, 0..count-1).
   void insert(int id, Box b) {
-    insertFiltered(id, b, [](const Box&) { return true; });
+    long x0, y0, x1, y1;
+    range(store(id, b), x0, y0, x1, y1);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) entries_.emplace_back(static_cast<uint32_t>(y * nx_ + x), static_cast<uint32_t>(id));
   }
 
   /// Adds the segment [a, b] under `id`, registered only in the cells it passes within eps of (a long
@@ -38,7 +41,14 @@ class BoxGrid {
   void insertSegment(int id, Vec2 a, Vec2 b) {
     Box box;
     box.add(a), box.add(b);
-    insertFiltered(id, box, [&](const Box& cell) { return segmentHitsBox(a, b, cell); });
+    long x0, y0, x1, y1;
+    range(store(id, box), x0, y0, x1, y1);
+    // Row by row, the cells its part in the row's strip meets (cells taken eps larger).
+    for (long y = y0; y <= y1; ++y) {
+      long ca, cb;
+      if (!rowSpan(a, b, y, eps_, x0, x1, ca, cb)) continue;
+      for (long x = ca; x <= cb; ++x) entries_.emplace_back(static_cast<uint32_t>(y * nx_ + x), static_cast<uint32_t>(id));
+    }
   }
 
   /// Ends insertion; the queries below need it. Lays the cells out contiguously (a counting sort).
@@ -82,28 +92,41 @@ class BoxGrid {
     range(cap, x0, y0, x1, y1);
     ++stamp_;
     if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
-    const double h = bounds_.size().y / ny_;
     for (long y = y0; y <= y1; ++y) {
-      // The part of the segment within `radius` of the row's strip, in y, bounds the capsule's part.
-      const double lo = bounds_.min.y + h * y - radius, hi = bounds_.min.y + h * (y + 1) + radius;
-      double s0 = 0, s1 = 1;
-      const double dy = b.y - a.y;
-      if (dy != 0) {
-        double u = (lo - a.y) / dy, v = (hi - a.y) / dy;
-        if (u > v) std::swap(u, v);
-        s0 = std::max(s0, u), s1 = std::min(s1, v);
-        if (s0 > s1) continue;
-      } else if (a.y < lo || a.y > hi) {
-        continue;
-      }
-      const double xa = a.x + s0 * (b.x - a.x), xb = a.x + s1 * (b.x - a.x);
-      const long ca = std::max(x0, cellX(std::min(xa, xb) - radius));
-      const long cb = std::min(x1, cellX(std::max(xa, xb) + radius));
+      long ca, cb;
+      if (!rowSpan(a, b, y, radius, x0, x1, ca, cb)) continue;
       for (uint32_t k = offsets_[y * nx_ + ca]; k < offsets_[y * nx_ + cb + 1]; ++k) {
         const uint32_t id = ids_[k];
         if (seen_[id] == stamp_) continue;
         seen_[id] = stamp_;
         if (boxes_[id].overlaps(cap) && !f(id)) return;
+      }
+    }
+  }
+
+  /// Calls f(id) once for each inserted item registered in a cell that meets the disc about c (its box
+  /// meeting the disc's box); stops early when f returns false. Row by row, only the cells about the
+  /// disc: a wide disc's box corners can hold many times the elements near the disc.
+  template <class F> void queryDisc(Vec2 c, double radius, F&& f) const {
+    Box box;
+    box.add(c - Vec2{radius});
+    box.add(c + Vec2{radius});
+    long x0, y0, x1, y1;
+    range(box, x0, y0, x1, y1);
+    ++stamp_;
+    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
+    const double h = bounds_.size().y / ny_;
+    for (long y = y0; y <= y1; ++y) {
+      // The disc's widest chord within the row's strip.
+      const double lo = bounds_.min.y + h * y, hi = lo + h;
+      const double dy = c.y < lo ? lo - c.y : c.y > hi ? c.y - hi : 0.0;
+      const double half = std::sqrt(std::max(radius * radius - dy * dy, 0.0));
+      const long ca = std::max(x0, cellX(c.x - half)), cb = std::min(x1, cellX(c.x + half));
+      for (uint32_t k = offsets_[y * nx_ + ca]; k < offsets_[y * nx_ + cb + 1]; ++k) {
+        const uint32_t id = ids_[k];
+        if (seen_[id] == stamp_) continue;
+        seen_[id] = stamp_;
+        if (boxes_[id].overlaps(box) && !f(id)) return;
       }
     }
   }
@@ -131,41 +154,34 @@ class BoxGrid {
   long cellY(double v) const {
     return std::clamp<long>(static_cast<long>((v - bounds_.min.y) * inv_y_), 0, ny_ - 1);
   }
-  template <class Keep> void insertFiltered(int id, Box b, Keep keep) {
+  // Keeps box b of `id`, grown by eps / 2 (so that boxes within eps overlap), and returns it.
+  Box store(int id, Box b) {
     b.min -= Vec2{eps_ / 2};
     b.max += Vec2{eps_ / 2};
     if (static_cast<size_t>(id) >= boxes_.size()) boxes_.resize(id + 1);
     boxes_[id] = b;
-    long x0, y0, x1, y1;
-    range(b, x0, y0, x1, y1);
-    const Vec2 size = bounds_.size();
-    for (long y = y0; y <= y1; ++y)
-      for (long x = x0; x <= x1; ++x) {
-        Box cell{bounds_.min + Vec2{size.x * x / nx_, size.y * y / ny_},
-                 bounds_.min + Vec2{size.x * (x + 1) / nx_, size.y * (y + 1) / ny_}};
-        cell.min -= Vec2{eps_}, cell.max += Vec2{eps_};
-        if (x0 == x1 || y0 == y1 || keep(cell))
-          entries_.emplace_back(static_cast<uint32_t>(y * nx_ + x), static_cast<uint32_t>(id));
-      }
+    return b;
   }
 
-  // Liang-Barsky: does the segment [a, b] meet the closed box?
-  static bool segmentHitsBox(Vec2 a, Vec2 b, const Box& box) {
-    double t0 = 0, t1 = 1;
-    const Vec2 d = b - a;
-    const double p[4] = {-d.x, d.x, -d.y, d.y};
-    const double q[4] = {a.x - box.min.x, box.max.x - a.x, a.y - box.min.y, box.max.y - a.y};
-    for (int i = 0; i < 4; ++i) {
-      if (p[i] == 0) {
-        if (q[i] < 0) return false;
-        continue;
-      }
-      const double t = q[i] / p[i];
-      if (p[i] < 0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-      if (t0 > t1) return false;
+  // The cells ca..cb (within x0..x1) of row y that the points within `pad` of the segment [a, b] may
+  // meet: those about its part within `pad` of the row's strip; false when there is no such part.
+  bool rowSpan(Vec2 a, Vec2 b, long y, double pad, long x0, long x1, long& ca, long& cb) const {
+    const double h = bounds_.size().y / ny_;
+    const double lo = bounds_.min.y + h * y - pad, hi = bounds_.min.y + h * (y + 1) + pad;
+    double s0 = 0, s1 = 1;
+    const double dy = b.y - a.y;
+    if (dy != 0) {
+      double u = (lo - a.y) / dy, v = (hi - a.y) / dy;
+      if (u > v) std::swap(u, v);
+      s0 = std::max(s0, u), s1 = std::min(s1, v);
+      if (s0 > s1) return false;
+    } else if (a.y < lo || a.y > hi) {
+      return false;
     }
-    return true;
+    const double xa = a.x + s0 * (b.x - a.x), xb = a.x + s1 * (b.x - a.x);
+    ca = std::max(x0, cellX(std::min(xa, xb) - pad));
+    cb = std::min(x1, cellX(std::max(xa, xb) + pad));
+    return ca <= cb;
   }
 
   void range(const Box& b, long& x0, long& y0, long& x1, long& y1) const {

@@ -195,52 +195,48 @@ int onNormal(Vec2 q, Vec2 d, const Site& t, double roots[2]) {
 
 // Newton steps on dist_i(x) - r = 0 (i = 1..3) in (x, y, r): the closed forms lose digits to
 // cancellation when the sites are far from the origin relative to their spacing.
-double residual(const Site* s[3], Vec2 x, double r) {
-  return std::max({std::abs(s[0]->dist(x) - r), std::abs(s[1]->dist(x) - r), std::abs(s[2]->dist(x) - r)});
-}
-
 void polish(const Site* s[3], Vec2& x0, double& r0) {
+  // f gets dist_i - r at (x, r); the residual is the largest |f_i|.
+  double f[3];
+  auto residual = [&](Vec2 x, double r) {
+    double most = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      f[i] = s[i]->dist(x) - r;
+      most = std::max(most, std::abs(f[i]));
+    }
+    return most;
+  };
   Vec2 x = x0;
   double r = r0;
-  double best = residual(s, x0, r0);
+  double best = residual(x, r);
   // The closed forms can be off by percents where the quadric cuts the line of the two planes at a
   // shallow angle; Newton converges from there in a few steps.
   for (int it = 0; it < 8 && best > 0; ++it) {
-    double J[3][3], f[3];
+    Vec2 g[3];  // the gradients of the distances; the Jacobian's rows are (g_i, -1)
     for (int i = 0; i < 3; ++i) {
-      Vec2 g = s[i]->n;
+      g[i] = s[i]->n;
       if (s[i]->kind != Site::Kind::Line) {
         const double d = distance(x, s[i]->p);
         if (d == 0) return;
-        g = static_cast<double>(s[i]->sigma) * (x - s[i]->p) / d;
+        g[i] = static_cast<double>(s[i]->sigma) * (x - s[i]->p) / d;
       }
-      J[i][0] = g.x;
-      J[i][1] = g.y;
-      J[i][2] = -1.0;
-      f[i] = s[i]->dist(x) - r;
     }
-    const double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
-                       J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-                       J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+    // Rows 1 and 2 less row 0 leave (g_i - g_0)·dxy = f_i - f_0; row 0 then gives dr.
+    const Vec2 u = g[1] - g[0], v = g[2] - g[0];
+    const double det = cross(u, v);
     if (!(std::abs(det) > 1e-12)) break;
-    double d[3];
-    for (int c = 0; c < 3; ++c) {
-      double M[3][3];
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) M[i][j] = j == c ? f[i] : J[i][j];
-      }
-      d[c] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-              M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
-             det;
-    }
-    x -= Vec2{d[0], d[1]};
-    r -= d[2];
+    const double b1 = f[1] - f[0], b2 = f[2] - f[0];
+    const Vec2 dxy{(b1 * v.y - b2 * u.y) / det, (u.x * b2 - v.x * b1) / det};
+    x -= dxy;
+    r -= dot(g[0], dxy) - f[0];
     // Keep a step only where it helped (near a tangency Newton may wander off).
-    const double res = residual(s, x, r);
+    const double res = residual(x, r);
     if (!isFinite(x) || !(res < best)) break;
     best = res;
     x0 = x;
     r0 = r;
+    // At rounding level no step helps any more.
+    if (best <= 1e-15 * (std::abs(x.x) + std::abs(x.y) + std::abs(r))) break;
   }
 }
 

@@ -16,11 +16,12 @@
 //  - arcs need nothing but their site (sites.hpp) and their distance function;
 //  - the offset stages follow from the radius function afterwards (initial: local minima of r along a
 //    branch; intermediate: fronts merging; final: local maxima), exactly, without simulating fronts.
-// The intrusion query is local: an element that ends the branch at parameter t touches the disc of
-// radius r(t) there, so only elements near the discs swept along each piece travelled need testing: a
-// disc about the piece's midpoint, or for a long straight piece the capsule of its largest radius
-// about it. Pieces grow by doubling until the nearest end found lies within them (a uniform grid over
-// the elements answers the queries), which costs about the elements near the branch instead of all.
+// The intrusion query is local: the discs along a piece of a branch all touch its two elements, so
+// an element coming as close as they do on the piece reaches into the disc at the piece's end, or
+// follows along its loop from one that does, or belongs to a hole lying wholly between the two
+// elements (see trace). Only the disc at each piece's end is looked up (a uniform grid over the
+// elements), with pieces doubling until the nearest end found, which costs about the elements near
+// the branch's end instead of all those beside it.
 #include <matmesh/curves.hpp>
 #include <matmesh/mat.hpp>
 
@@ -65,7 +66,15 @@ struct Tracer {
   double diag = 1.0, tol = 1e-9;  // tol: absolute, equality of distances and positions
   double mean_length = 0.0;       // of the elements: the first piece of a branch searched for its end
   BoxGrid index;
+  // A point of each hole (loop h > 0: hole_point[h]) and the range of each loop's elements, for holes
+  // that could lie wholly inside the region a branch sweeps (see trace).
+  std::vector<int> loop_begin;
+  std::vector<Vec2> hole_point;
+  BoxGrid hole_points;
+  bool has_holes = false;
+  std::vector<int> hole_seen;  // hole_seen[h] == the number of the trace that last solved hole h
   std::vector<int> tested;  // tested[g] == the number of the trace that last solved for element g
+  std::vector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
   int trace_count = 0;
   std::vector<Node> nodes;
   std::vector<Edge> edges;
@@ -86,7 +95,8 @@ struct Tracer {
 
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
       : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
-        tested(elements.size(), -1), cell(std::max(8 * near(), 1e-300)), nodes_of(elements.size()) {
+        hole_points(Box{{0, 0}, {1, 1}}, 1), tested(elements.size(), -1), walked(elements.size(), -1),
+        cell(std::max(8 * near(), 1e-300)), nodes_of(elements.size()) {
     // About one boundary vertex and two interior nodes per element, three edges per node.
     nodes.reserve(3 * elements.size());
     next_in_cell.reserve(3 * elements.size());
@@ -103,6 +113,21 @@ struct Tracer {
     }
     mean_length /= std::max<size_t>(el.size(), 1);
     index.finish();
+    for (int i = 0; i < static_cast<int>(el.size()); ++i) {
+      if (i == 0 || el[i].loop != el[i - 1].loop) {
+        loop_begin.resize(el[i].loop + 1, i);
+        hole_point.resize(el[i].loop + 1, el[i].start);
+      }
+    }
+    loop_begin.push_back(static_cast<int>(el.size()));
+    hole_seen.assign(hole_point.size(), -1);
+    has_holes = hole_point.size() > 1;
+    if (!has_holes) return;
+    Box hb;
+    for (size_t h = 1; h < hole_point.size(); ++h) hb.add(hole_point[h]);
+    hole_points = BoxGrid(hb, hole_point.size());
+    for (size_t h = 1; h < hole_point.size(); ++h) hole_points.insert(static_cast<int>(h), Box{hole_point[h], hole_point[h]});
+    hole_points.finish();
   }
 
   static Box bounds(const std::vector<MatElement>& elements) {
@@ -271,11 +296,7 @@ struct Tracer {
 
   std::vector<int> aroundPoint(Vec2 x, double r, int a, int b, int c) const {
     std::vector<Foot> feet;
-    const double slack = near();
-    Box disc;
-    disc.add(x - Vec2{r + slack});
-    disc.add(x + Vec2{r + slack});
-    index.query(disc, [&](int e) {
+    index.queryDisc(x, r + near(), [&](int e) {
       if (e == a || e == b || e == c || (atDistance(e, x, r, extra(), extra()) && onLocus(e, x, {a, b, c}))) {
         feet.push_back(footOf(e, x));
       }
@@ -372,6 +393,109 @@ struct Tracer {
     return dot(p - q, p - q);
   }
 
+  // The least and the largest radius on the piece of bisector b from t0 to t1: r is linear in t, or
+  // constant + slope·sqrt(base² + t²) (extreme at t = 0), or constant + slope·ρ (ρ monotone between the
+  // angles axis + kπ).
+  static std::pair<double, double> radiusRange(const mat::Bisector& b, double t0, double t1) {
+    const double lo = std::min(t0, t1), hi = std::max(t0, t1);
+    double least = std::numeric_limits<double>::infinity(), largest = -least;
+    auto add = [&](double t) {
+      least = std::min(least, b.r(b.curve, t));
+      largest = std::max(largest, b.r(b.curve, t));
+    };
+    add(t0);
+    add(t1);
+    if (b.r.of == RadiusFunction::Of::Hypot && lo < 0 && hi > 0) add(0.0);
+    if (b.r.of == RadiusFunction::Of::Rho && b.curve.den1 != 0) {
+      for (double k = std::floor((lo - b.curve.axis) / kPi) + 1; b.curve.axis + k * kPi < hi; ++k) {
+        add(b.curve.axis + k * kPi);
+      }
+    }
+    return {least, largest};
+  }
+
+  // Solves the elements that may end the branch on bisector b from ta to tb (see trace): those reaching
+  // into the disc at tb, the elements following them along their loops while near the piece, and every
+  // element of each hole (other than the loops of `right` and `left`, which never lie between them)
+  // with its point near the piece. Near: within the capsule of the largest radius about a straight
+  // piece, or the disc about a curved piece's midpoint wide enough to hold all its discs.
+  template <class Solve> void searchPiece(const mat::Bisector& b, double ta, double tb, int right, int left,
+                                          Solve& solveOnce) {
+    const bool straight = b.curve.kind == MaCurve::Kind::Line;
+    const Vec2 pa = b.curve.at(ta), pb = b.curve.at(tb);
+    const double tm = (ta + tb) / 2;
+    const Vec2 pm = b.curve.at(tm);
+    double reach_of_piece = 0.0;
+    if (straight) {
+      reach_of_piece = std::max(radiusRange(b, ta, tb).second, 0.0) + near();
+    } else {
+      // A point at arc length l from the midpoint has its disc inside the disc of radius r(tm) + 2 l.
+      const double half = std::max(lengthBound(b.curve, ta, tm), lengthBound(b.curve, tm, tb));
+      reach_of_piece = std::max(b.r(b.curve, tm), 0.0) + 2 * half + near();
+    }
+    const double r2 = reach_of_piece * reach_of_piece;
+    auto nearPiece = [&](int g) {
+      return straight ? squaredDistanceToSegment(g, pa, pb) <= r2 : squaredDistance(g, pm) <= r2;
+    };
+    auto walk = [&](int g) {
+      for (const bool forward : {false, true}) {
+        for (int h = forward ? el[g].next : el[g].prev; h != right && h != left && walked[h] != trace_count;
+             h = forward ? el[h].next : el[h].prev) {
+          if (!nearPiece(h)) break;
+          walked[h] = trace_count;
+          solveOnce(h);
+        }
+      }
+    };
+    const double radius = std::max(b.r(b.curve, tb), 0.0) + near();
+    index.queryDisc(pb, radius, [&](int g) {
+      if (walked[g] != trace_count && squaredDistance(g, pb) <= radius * radius) {
+        walked[g] = trace_count;
+        solveOnce(g);
+        // The loops of the two elements themselves leave the region at their far ends, so they come
+        // back in only through the disc, as elements of their own.
+        if (g != right && g != left) walk(g);
+      }
+      return true;
+    });
+    if (!has_holes) return;
+    auto visit = [&](int h) {
+      if (h == el[right].loop || h == el[left].loop || hole_seen[h] == trace_count) return;
+      hole_seen[h] = trace_count;
+      for (int g = loop_begin[h]; g < loop_begin[h + 1]; ++g) solveOnce(g);
+    };
+    auto point_near = [&](Vec2 p) {
+      if (!straight) return distance(p, pm) <= reach_of_piece;
+      const Vec2 q = closestOnSegment(p, pa, pb);
+      return dot(p - q, p - q) <= r2;
+    };
+    Box box;
+    if (straight) {
+      hole_points.queryCapsule(pa, pb, reach_of_piece, [&](int h) {
+        if (point_near(hole_point[h])) visit(h);
+        return true;
+      });
+      return;
+    }
+    box.add(pm - Vec2{reach_of_piece});
+    box.add(pm + Vec2{reach_of_piece});
+    hole_points.query(box, [&](int h) {
+      if (point_near(hole_point[h])) visit(h);
+      return true;
+    });
+  }
+
+  // Whether the foot of x on element e's line or circle lies on the element (up to near()).
+  bool footOn(int e, Vec2 x) const {
+    const MatElement& m = el[e];
+    if (m.kind == MatElement::Kind::ReflexVertex) return true;
+    const Site& s = sites[e];
+    if (s.kind == Site::Kind::Circle && distance(x, s.p) <= near()) return true;
+    const Vec2 foot = s.kind == Site::Kind::Line ? x - s.n * s.dist(x)
+                                                 : s.p + s.radius * (x - s.p) / std::max(distance(x, s.p), 1e-300);
+    return distance(foot, closestPoint(m, foot)) <= near();
+  }
+
   // A lower bound of the squared distance from element g to the segment [a, b]: exact for lines and
   // reflex vertices; for an arc, that of its whole circle.
   double squaredDistanceToSegment(int g, Vec2 a, Vec2 b) const {
@@ -391,16 +515,6 @@ struct Tracer {
       return 0.0;
     }
     return std::min({d2(e.start, a, b), d2(e.end, a, b), d2(a, e.start, e.end), d2(b, e.start, e.end)});
-  }
-
-  // The largest radius on the straight piece of bisector b from t0 to t1 (r linear, or r = constant +
-  // slope·sqrt(base² + t²), whose maximum with a negative slope is at t = 0).
-  static double largestRadius(const mat::Bisector& b, double t0, double t1) {
-    double r = std::max(b.r(b.curve, t0), b.r(b.curve, t1));
-    if (b.r.of == RadiusFunction::Of::Hypot && std::min(t0, t1) < 0 && std::max(t0, t1) > 0) {
-      r = std::max(r, b.r(b.curve, 0.0));
-    }
-    return r;
   }
 
   // An upper bound of the length of the curve from t0 to t1: |t1 - t0| on a line; on a conic, where ρ
@@ -595,27 +709,52 @@ struct Tracer {
         consider(a.center, a.radius, -1, false);
       }
     }
-    // Piece by piece from the start, each at most the radius long (or the shorter of the mean element
-    // length and 1e-3 of the diagonal near r = 0; pieces of 0.25 to 2 radii were measured on random stars
-    // of 1e3 to 2e4 vertices: 1 is fastest, 0.25 a third slower), until the pieces searched pass the
-    // nearest end found. An element ending the branch on a piece touches one of the piece's discs, and these
-    // all lie in one disc about the piece's midpoint, a little wider than the radius there, whose box
-    // is queried: the query follows the union of the discs, which holds no element, instead of its
-    // box, which can hold most of a shape.
+    // The end is searched for piece by piece, each piece only about the disc at its end. The discs
+    // along a piece all touch the two elements, so their union is the first and last discs and the
+    // region between them that the two elements bound (the envelope of the discs), as long as the
+    // feet stay on the elements (pieces stop where one leaves its element). A loop reaching into that
+    // region crosses neither element (the shape is valid) nor the first disc (nothing ended the branch
+    // before it), so it enters through the last disc, and its elements inside follow along the loop
+    // from one in that disc; a hole may also lie wholly inside, found by a point of each hole. The
+    // search thus costs the elements about the end and those reaching in, instead of all beside the
+    // branch, which a uniform grid cannot tell apart where long edges crowd (a star's spikes). The two
+    // elements' neighbours along their loops and the other elements of the start are solved first; their
+    // end is usually the end, and the search jumps to it when its disc is no wider than twice the
+    // current one (a far end of a large disc would have every element in it solved).
     ++trace_count;
+    auto solveOnce = [&](int g) {
+      if (g >= 0 && tested[g] != trace_count) {
+        tested[g] = trace_count;
+        solve(g);
+      }
+    };
+    for (int g : nodes[from].order) solveOnce(g);
+    for (int v : {right, left}) {
+      for (int g : {el[v].prev, el[v].next}) {
+        solveOnce(g);
+        if (el[g].kind == MatElement::Kind::ReflexVertex) solveOnce(g == el[v].prev ? el[g].prev : el[g].next);
+      }
+    }
     const double min_length = std::min(mean_length, 1e-3 * diag);
-    // The first pieces are short and double: many branches are short next to their radius (near
-    // nearly co-circular elements), and a piece as long as the radius would test every element
-    // within twice the radius.
+    // Pieces double from a short first one: many branches are short next to their radius.
     double grow = min_length / 2;
-    const bool straight = e.bis.curve.kind == MaCurve::Kind::Line && e.bis.r.of != RadiusFunction::Of::Rho;
     // The radius never falls below its start, where an ill-conditioned conic (two nearly tangent
     // circles of large radii) can put it a little below 0 at a boundary vertex.
     const double r_floor = std::min(-near(), e.bis.r(e.bis.curve, t0) - near());
+    auto valid = [&](double ta, double tb) {
+      const auto [lo, hi] = radiusRange(e.bis, ta, tb);
+      return lo >= r_floor && hi <= diag;
+    };
+    // Whether the feet of both elements at the point of parameter t lie on them (at a flat joint the
+    // discs all touch at the joint: there is nothing to leave).
+    auto feetOn = [&](double t) {
+      const Vec2 x = e.bis.curve.at(t);
+      return flat || (footOn(right, x) && footOn(left, x));
+    };
     int pieces = 0;
     for (double done = 0.0; done < best && done < s_max; ++pieces) {
-      // Pieces are at least min_length / 2 long where the curve is finite: only a numerical fault could
-      // make them shrink without end.
+      // Pieces are at least min_length / 2 long where the curve is finite, or end where a foot leaves:
+      // only a numerical fault could make them shrink without end.
       if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
                                           std::to_string(left) + " does not advance", x0);
       const double ta = t0 + dir * done;
@@ -628,54 +767,62 @@ struct Tracer {
         if (best > done) best = std::numeric_limits<double>::infinity();
         break;
       }
-      const double ds_straight = std::min(grow, s_max - done);
-      if (straight && ds_straight > 0 && grow > 2 * std::max(r_at, min_length)) {
-        // A straight piece longer than twice its radius: every disc along it lies within the capsule
-        // of its largest radius about it, so the piece may be far longer than the radius (a branch
-        // down a narrow wedge runs a long way at a small radius) and still query only the elements
-        // next to it. Shorter pieces query the disc about their midpoint, a cheaper test.
-        grow *= 2;
-        const double tb = ta + dir * ds_straight;
-        const Vec2 pa = e.bis.curve.at(ta), pb = e.bis.curve.at(tb);
-        const double radius = std::max(largestRadius(e.bis, ta, tb), 0.0) + near();
-        index.queryCapsule(pa, pb, radius, [&](int g) {
-          if (tested[g] != trace_count && squaredDistanceToSegment(g, pa, pb) <= radius * radius) {
-            tested[g] = trace_count;
-            solve(g);
-          }
-          return true;
-        });
-        done += ds_straight;
-        continue;
-      }
-      const double ra = std::max(r_at, 0.0);
-      const double target = std::min(std::max(ra, min_length), grow);
-      grow *= 2;
-      double ds = e.bis.curve.kind == MaCurve::Kind::Line ? target : target / std::max(e.bis.curve.rho(ta), 1e-300);
-      ds = std::min(ds, s_max - done);
-      // Halves of the piece about its midpoint m: a point at arc length ℓ from m has its disc inside
-      // the disc about m of radius r(m) + 2ℓ.
-      double half = 0.0;
-      for (;;) {
-        const double tm = ta + dir * ds / 2;
-        half = std::max(lengthBound(e.bis.curve, ta, tm), lengthBound(e.bis.curve, tm, ta + dir * ds));
-        if (half <= target || !(ds > 1e-300)) break;
-        ds /= 2;
-      }
-      const double tm = ta + dir * ds / 2;
-      const Vec2 pm = e.bis.curve.at(tm);
-      const double radius = std::max(e.bis.r(e.bis.curve, tm), 0.0) + 2 * half + near();
-      Box disc;
-      disc.add(pm - Vec2{radius});
-      disc.add(pm + Vec2{radius});
-      index.query(disc, [&](int g) {
-        if (tested[g] != trace_count && squaredDistance(g, pm) <= radius * radius) {
-          tested[g] = trace_count;
-          solve(g);
+      double ds = std::min(s_max, best) - done;
+      const bool jump = std::isfinite(best) &&
+                        e.bis.r(e.bis.curve, t0 + dir * best) <= 2 * std::max(r_at, min_length) &&
+                        valid(ta, t0 + dir * best);
+      if (!jump) {
+        // About `grow` long (conic parameters are angles), and on the valid part of the curve.
+        if (e.bis.curve.kind != MaCurve::Kind::Line) {
+          ds = std::min(ds, grow / std::max(e.bis.curve.rho(ta), 1e-300));
+          while (ds > 1e-300 && lengthBound(e.bis.curve, ta, ta + dir * ds) > grow) ds /= 2;
+        } else {
+          ds = std::min(ds, grow);
         }
-        return true;
-      });
+        while (ds > min_length / 2 && !valid(ta, ta + dir * ds)) ds /= 2;
+        grow *= 2;
+      }
+      // A foot moves monotonically along the bisector, along a line or round a circle (conics are polar
+      // about one element's centre, and the other element is a line or a circle about the other
+      // focus), but may leave an arc and come round onto it again: conic pieces beside an arc are kept
+      // to an eighth of a turn and their feet looked at in four places.
+      const bool round = e.bis.curve.kind != MaCurve::Kind::Line &&
+                         (el[right].kind == MatElement::Kind::Arc || el[left].kind == MatElement::Kind::Arc);
+      if (round) ds = std::min(ds, kPi / 8);
+      const int looks = round ? 4 : 1;
+      bool leaves = false;
+      for (int k = 1; k <= looks; ++k) {
+        if (feetOn(ta + dir * ds * k / looks)) continue;
+        // Up to where a foot leaves its element.
+        double lo = ds * (k - 1) / looks, hi = ds * k / looks;
+        for (int i = 0; i < 60 && hi - lo > 1e-15 * std::max(1.0, std::abs(ta)); ++i) {
+          const double mid = (lo + hi) / 2;
+          (feetOn(ta + dir * mid) ? lo : hi) = mid;
+        }
+        // A foot off its element from the start (at the tolerance, at a merged vertex) is no leaving.
+        if (lo > 0) {
+          ds = lo;
+          leaves = true;
+        }
+        break;
+      }
+      const double tb = ta + dir * ds;
+      searchPiece(e.bis, ta, tb, right, left, solveOnce);
       done += ds;
+      if (leaves && done < best) {
+        // Where a foot reaches the end of its element, the element continuing from there is as near:
+        // the branch ends there at the latest, found here when the solutions there fall outside the
+        // tolerances of `consider`.
+        const Vec2 x = e.bis.curve.at(tb);
+        const double r = e.bis.r(e.bis.curve, tb);
+        if (r >= -slack) {
+          best = done;
+          bx = x;
+          br = r;
+          bg = -1;
+        }
+        break;
+      }
     }
     if (!std::isfinite(best)) {
       const std::string pair = std::to_string(right) + " and " + std::to_string(left);
