@@ -23,7 +23,7 @@ inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 // the medial axis takes millions of distances); hypot beyond.
 inline double norm(Vec2 a) {
   const double s = a.x * a.x + a.y * a.y;
-  return s < 1e300 && s > 1e-300 ? std::sqrt(s) : std::hypot(a.x, a.y);
+  return s < 1e300 && (s > 1e-300 || (a.x == 0 && a.y == 0)) ? std::sqrt(s) : std::hypot(a.x, a.y);
 }
 inline double distance(Vec2 a, Vec2 b) { return norm(b - a); }
 inline Vec2 perpLeft(Vec2 a) { return {-a.y, a.x}; }
