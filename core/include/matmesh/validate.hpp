@@ -40,8 +40,8 @@ struct Issue {
 /// common vertex: within 16 tol.gap of it, and at a sharp corner or a cusp as far out as both stay within
 /// the tolerance of the other before parting (touching there, not crossing: curves that cross there,
 /// however closely, are a self-intersection).
-/// Zero-length elements and small gaps are errors here: run `tidy` first. Runs in O(n log n) for n
-/// elements via a sweep over element boxes.
+/// Zero-length elements and small gaps are errors here: run `tidy` first. Runs in about O(n log n) for
+/// n elements, via a grid over element boxes, or a sweep line where long lines crowd it.
 std::vector<Issue> validate(const Shape& shape, const Tolerances& tol = {});
 
 /// The loop-level checks of `validate` on loose loops (before they are sorted into regions): finite,

@@ -1,10 +1,12 @@
 // Shape validation (validate.hpp): everything the MAT relies on is checked here, so that a shape that
-// passes never makes a later stage fail. Crossing and touching are found with a sweep over element
-// boxes and exact closest-approach candidates for lines and circular arcs (free-form curves are
-// flattened finely for this test only).
+// passes never makes a later stage fail. Crossing and touching are found with a grid over element
+// boxes (or, where long lines crowd it, a sweep line and a grid of their end points) and exact
+// closest-approach candidates for lines and circular arcs (free-form curves are flattened finely for
+// this test only).
 #include <matmesh/validate.hpp>
 
 #include "../geometry/box_grid.hpp"
+#include "../geometry/segment_sweep.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -333,9 +335,87 @@ void checkElements(const Loop& loop, int li, bool loose, double diagonal, const 
   }
 }
 
+// Whether long, closely spaced lines (a star's rays) give the grid quadratically many candidate pairs:
+// line boxes spread evenly over the shape's box would overlap in about (m Σ w·h + Σ w · Σ h) / area
+// pairs (m lines, w × h their boxes); more than 8 per piece is crowded. A finer grid does not help:
+// the pairs are of overlapping boxes, whatever the cells.
+bool crowded(const std::vector<Piece>& pieces, const Box& all) {
+  double m = 0, w = 0, h = 0, wh = 0;
+  for (const Piece& p : pieces) {
+    if (!std::holds_alternative<Line>(*p.geom)) continue;
+    const Vec2 size = p.box.size();
+    m += 1, w += size.x, h += size.y, wh += size.x * size.y;
+  }
+  const double pairs = (m * wh + w * h) / (all.size().x * all.size().y);
+  return pairs > 8.0 * static_cast<double>(pieces.size());
+}
+
+// Whether two lines among the pieces meet other than at a shared end point (a sweep line).
+bool linesMeet(const std::vector<Piece>& pieces) {
+  std::vector<std::pair<Vec2, Vec2>> lines;
+  for (const Piece& p : pieces)
+    if (const auto* l = std::get_if<Line>(p.geom)) lines.emplace_back(l->a, l->b);
+  return segmentsMeet(lines);
+}
+
+// The pairs of pieces that may come within eps of each other when no two lines meet (linesMeet is
+// false), sorted as forEachOverlappingPair gives them: two such lines come closest at an end point of
+// one of them, so a line is paired with the lines that have an end point within 2 eps of it (the slack
+// covers the rounding of the crossing candidate of two nearly parallel lines that do not cross), and
+// with the arcs in the cells along it whose boxes meet its own grown by 2 eps; an arc with the arcs
+// whose boxes meet its own. End points and arcs go into grids of their own, which long lines do not
+// crowd.
+std::vector<std::pair<int, int>> nearPairs(const std::vector<Piece>& pieces, const Box& all, double eps) {
+  std::vector<std::pair<Vec2, int>> ends;  // (end point, its line's piece)
+  size_t arc_count = 0;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    if (const auto* l = std::get_if<Line>(pieces[k].geom)) {
+      ends.emplace_back(l->a, static_cast<int>(k));
+      ends.emplace_back(l->b, static_cast<int>(k));
+    } else {
+      ++arc_count;
+    }
+  }
+  BoxGrid end_grid(all, ends.size(), eps), arc_grid(all, arc_count, eps);
+  for (size_t e = 0; e < ends.size(); ++e)
+    end_grid.insert(static_cast<int>(e), Box{ends[e].first, ends[e].first});
+  for (size_t k = 0; k < pieces.size(); ++k)
+    if (!std::holds_alternative<Line>(*pieces[k].geom)) arc_grid.insert(static_cast<int>(k), pieces[k].box);
+  end_grid.finish();
+  arc_grid.finish();
+  std::vector<std::pair<int, int>> pairs;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const int i = static_cast<int>(k);
+    auto add = [&](int j) {
+      if (j != i) pairs.emplace_back(std::min(i, j), std::max(i, j));
+      return true;
+    };
+    const auto* l = std::get_if<Line>(pieces[k].geom);
+    if (!l) {
+      // The grid stores boxes grown by eps / 2: the query box is grown alike.
+      arc_grid.query(Box{pieces[k].box.min - Vec2{eps / 2}, pieces[k].box.max + Vec2{eps / 2}}, add);
+      continue;
+    }
+    // Most end points in the capsule's cells are farther from the line's supporting line (cheaper).
+    const Vec2 d = l->b - l->a;
+    const double reach = 2 * eps * norm(d);
+    end_grid.queryCapsule(l->a, l->b, 2 * eps, [&](int e) {
+      const Vec2 p = ends[e].first;
+      if (std::abs(cross(d, p - l->a)) <= reach && distanceToSegment(p, l->a, l->b) <= 2 * eps)
+        add(ends[e].second);
+      return true;
+    });
+    arc_grid.queryCapsule(l->a, l->b, 2 * eps, add);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
 // Crossing and touching between any two pieces of any loops; candidate pairs come from a grid of
-// piece boxes grown by eps. Within a loop, contacts that a common vertex explains are left out: those
-// within 16 eps of it, and those within the reach of the corner it makes (cornerRadius).
+// piece boxes grown by eps, or, when its cells are crowded and no two lines cross, from nearPairs.
+// Within a loop, contacts that a common vertex explains are left out: those within 16 eps of it, and
+// those within the reach of the corner it makes (cornerRadius).
 void checkContacts(const std::vector<const Loop*>& loops, bool loose, double diagonal, const Tolerances& tol,
                    std::vector<Issue>& out) {
   const double eps = tol.gap * diagonal, near = 16 * eps;
@@ -359,15 +439,7 @@ void checkContacts(const std::vector<const Loop*>& loops, bool loose, double dia
     if (it == radius_of.end()) it = radius_of.emplace(key, cornerRadius(*loops[l], a, b, eps)).first;
     return it->second;
   };
-  Box all;
-  for (const Piece& p : pieces) all.add(p.box);
-  BoxGrid grid(all, pieces.size(), eps);
-  for (size_t k = 0; k < pieces.size(); ++k) {
-    if (const auto* l = std::get_if<Line>(pieces[k].geom)) grid.insertSegment(static_cast<int>(k), l->a, l->b);
-    else grid.insert(static_cast<int>(k), pieces[k].box);
-  }
-  grid.finish();
-  grid.forEachOverlappingPair([&](int ia, int ib) {
+  auto check = [&](int ia, int ib) {
     const Piece& p = pieces[ia];
     const Piece& q = pieces[ib];
     std::optional<Candidate> hit;
@@ -421,7 +493,21 @@ void checkContacts(const std::vector<const Loop*>& loops, bool loose, double dia
       i.what = std::string("loops ") + (hit->crossing ? "cross" : "touch") + " at " + fmt(hit->p);
     out.push_back(std::move(i));
     return false;
-  });
+  };
+  Box all;
+  for (const Piece& p : pieces) all.add(p.box);
+  if (crowded(pieces, all) && !linesMeet(pieces)) {
+    for (const auto& [ia, ib] : nearPairs(pieces, all, eps))
+      if (!check(ia, ib)) return;
+    return;
+  }
+  BoxGrid grid(all, pieces.size(), eps);
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    if (const auto* l = std::get_if<Line>(pieces[k].geom)) grid.insertSegment(static_cast<int>(k), l->a, l->b);
+    else grid.insert(static_cast<int>(k), pieces[k].box);
+  }
+  grid.finish();
+  grid.forEachOverlappingPair(check);
 }
 
 void checkScale(const std::vector<const Loop*>& loops, double diagonal, std::vector<Issue>& out, bool loose) {
