@@ -20,7 +20,7 @@
 // an element coming as close as they do on the piece reaches into the disc at the piece's end, or
 // follows along its loop from one that does, or belongs to a hole lying wholly between the two
 // elements (see trace). Only the disc at each piece's end is looked up (a uniform grid over the
-// elements), with pieces doubling until the nearest end found, which costs about the elements near
+// elements), with pieces growing until the nearest end found, which costs about the elements near
 // the branch's end instead of all those beside it.
 #include <matmesh/curves.hpp>
 #include <matmesh/mat.hpp>
@@ -71,7 +71,6 @@ struct Tracer {
   std::vector<int> loop_begin;
   std::vector<Vec2> hole_point;
   BoxGrid hole_points;
-  bool has_holes = false;
   std::vector<int> hole_seen;  // hole_seen[h] == the number of the trace that last solved hole h
   std::vector<int> tested;  // tested[g] == the number of the trace that last solved for element g
   std::vector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
@@ -122,8 +121,7 @@ struct Tracer {
     }
     loop_begin.push_back(static_cast<int>(el.size()));
     hole_seen.assign(hole_point.size(), -1);
-    has_holes = hole_point.size() > 1;
-    if (!has_holes) return;
+    if (hole_point.size() < 2) return;
     Box hb;
     for (size_t h = 1; h < hole_point.size(); ++h) hb.add(hole_point[h]);
     hole_points = BoxGrid(hb, hole_point.size());
@@ -473,7 +471,7 @@ struct Tracer {
       walked[g] = trace_count;
       walk(g);
     }
-    if (!has_holes) return;
+    if (hole_point.size() < 2) return;
     auto visit = [&](int h) {
       if (h == el[right].loop || h == el[left].loop || hole_seen[h] == trace_count) return;
       hole_seen[h] = trace_count;
