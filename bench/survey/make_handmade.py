@@ -72,6 +72,16 @@ def run(binary, path, cmd="mat"):
     return p.returncode, (err[0] if err else ("(warning) " + p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ""))
 
 
+
+def sweep_line_length(md, binary, out, stem, make, lengths):
+    """Writes the shape with its short line at each relative length, runs matmesh mat, adds table rows."""
+    for rel in lengths:
+        name = f"{stem}_line_{rel:.0e}.json" if rel else f"{stem}_line_0.json"
+        p = os.path.join(out, name)
+        json.dump(make(rel), open(p, "w"), indent=1)
+        rc, m = run(binary, p)
+        md.append(f"| `{name}` | {rel:g} | {rc} | {m} |")
+
 def main():
     binary, out = os.path.abspath(sys.argv[1]), sys.argv[2]
     os.makedirs(out, exist_ok=True)
@@ -85,20 +95,10 @@ def main():
            "(< 1e-9 diag, with a warning), the validator accepts the rest, the engine fails. The same sweep shows "
            "the tolerance zone where the valid drawing is rejected instead.", "",
            "| file | L / diag | `matmesh mat` exit | message |", "| --- | --- | --- | --- |"]
-    for rel in [0, 1e-11, 2e-10, 5e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5]:
-        name = f"notch_line_{rel:.0e}.json" if rel else "notch_line_0.json"
-        p = os.path.join(out, name)
-        json.dump(notch(rel), open(p, "w"), indent=1)
-        rc, m = run(binary, p)
-        md.append(f"| `{name}` | {rel:g} | {rc} | {m} |")
+    sweep_line_length(md, binary, out, "notch", notch, [0, 1e-11, 2e-10, 5e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5])
     md += ["", "Convex counterpart (a bar whose end is two convex fillets r = 2 - L/2 with a line L between):", "",
            "| file | L / diag | `matmesh mat` exit | message |", "| --- | --- | --- | --- |"]
-    for rel in [0, 1e-11, 2e-10, 5e-10, 1e-9, 1e-8, 1e-7, 1e-6]:
-        name = f"tab_line_{rel:.0e}.json" if rel else "tab_line_0.json"
-        p = os.path.join(out, name)
-        json.dump(tab(rel), open(p, "w"), indent=1)
-        rc, m = run(binary, p)
-        md.append(f"| `{name}` | {rel:g} | {rc} | {m} |")
+    sweep_line_length(md, binary, out, "tab", tab, [0, 1e-11, 2e-10, 5e-10, 1e-9, 1e-8, 1e-7, 1e-6])
 
     md += ["", "## 2. Validator false positive: stadium as one LWPOLYLINE of four quarter-arc bulges", "",
            "From plate_0158.dxf (hole features deleted): a 281.6 x 38.4 stadium, i.e. a rounded rectangle with "

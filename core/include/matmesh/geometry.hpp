@@ -53,9 +53,8 @@ struct Box {
   bool operator==(const Box&) const = default;
 };
 
-/// Sign of the turn a→b→c: +1 left (counter-clockwise), -1 right, 0 collinear. Uses a floating-point
-/// filter and falls back to long double; exact enough for validation, not a replacement for exact
-/// predicates in the medial axis.
+/// Sign of the turn a→b→c: +1 left (counter-clockwise), -1 right, 0 collinear. Exact (barring
+/// underflow): a floating-point filter, then an exact expansion where the filter cannot decide.
 int orient(Vec2 a, Vec2 b, Vec2 c);
 
 /// Distance from p to the closed segment [a, b].

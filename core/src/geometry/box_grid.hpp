@@ -32,8 +32,7 @@ class BoxGrid {
   void insert(int id, Box b) {
     long x0, y0, x1, y1;
     range(store(id, b), x0, y0, x1, y1);
-    for (long y = y0; y <= y1; ++y)
-      for (long x = x0; x <= x1; ++x) entries_.emplace_back(static_cast<uint32_t>(y * nx_ + x), static_cast<uint32_t>(id));
+    for (long y = y0; y <= y1; ++y) registerRow(id, y, x0, x1);
   }
 
   /// Adds the segment [a, b] under `id`, registered only in the cells it passes within eps of (a long
@@ -46,8 +45,7 @@ class BoxGrid {
     // Row by row, the cells its part in the row's strip meets (cells taken eps larger).
     for (long y = y0; y <= y1; ++y) {
       long ca, cb;
-      if (!rowSpan(a, b, y, eps_, x0, x1, ca, cb)) continue;
-      for (long x = ca; x <= cb; ++x) entries_.emplace_back(static_cast<uint32_t>(y * nx_ + x), static_cast<uint32_t>(id));
+      if (rowSpan(a, b, y, eps_, x0, x1, ca, cb)) registerRow(id, y, ca, cb);
     }
   }
 
@@ -88,20 +86,9 @@ class BoxGrid {
     Box cap;
     cap.add(a), cap.add(b);
     cap.min -= Vec2{radius}, cap.max += Vec2{radius};
-    long x0, y0, x1, y1;
-    range(cap, x0, y0, x1, y1);
-    ++stamp_;
-    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
-    for (long y = y0; y <= y1; ++y) {
-      long ca, cb;
-      if (!rowSpan(a, b, y, radius, x0, x1, ca, cb)) continue;
-      for (uint32_t k = offsets_[y * nx_ + ca]; k < offsets_[y * nx_ + cb + 1]; ++k) {
-        const uint32_t id = ids_[k];
-        if (seen_[id] == stamp_) continue;
-        seen_[id] = stamp_;
-        if (boxes_[id].overlaps(cap) && !f(id)) return;
-      }
-    }
+    queryRows(cap, [&](long y, long x0, long x1, long& ca, long& cb) {
+      return rowSpan(a, b, y, radius, x0, x1, ca, cb);
+    }, f);
   }
 
   /// Calls f(id) once for each inserted item registered in a cell that meets the disc about c (its box
@@ -111,40 +98,23 @@ class BoxGrid {
     Box box;
     box.add(c - Vec2{radius});
     box.add(c + Vec2{radius});
-    long x0, y0, x1, y1;
-    range(box, x0, y0, x1, y1);
-    ++stamp_;
-    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
     const double h = bounds_.size().y / ny_;
-    for (long y = y0; y <= y1; ++y) {
+    queryRows(box, [&](long y, long x0, long x1, long& ca, long& cb) {
       // The disc's widest chord within the row's strip.
       const double lo = bounds_.min.y + h * y, hi = lo + h;
       const double dy = c.y < lo ? lo - c.y : c.y > hi ? c.y - hi : 0.0;
       const double half = std::sqrt(std::max(radius * radius - dy * dy, 0.0));
-      const long ca = std::max(x0, cellX(c.x - half)), cb = std::min(x1, cellX(c.x + half));
-      for (uint32_t k = offsets_[y * nx_ + ca]; k < offsets_[y * nx_ + cb + 1]; ++k) {
-        const uint32_t id = ids_[k];
-        if (seen_[id] == stamp_) continue;
-        seen_[id] = stamp_;
-        if (boxes_[id].overlaps(box) && !f(id)) return;
-      }
-    }
+      ca = std::max(x0, cellX(c.x - half)), cb = std::min(x1, cellX(c.x + half));
+      return ca <= cb;
+    }, f);
   }
 
   /// Calls f(id) once for each inserted box overlapping `b`; stops early when f returns false.
   template <class F> void query(const Box& b, F&& f) const {
-    long x0, y0, x1, y1;
-    range(b, x0, y0, x1, y1);
-    ++stamp_;
-    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
-    for (long y = y0; y <= y1; ++y)
-      for (long x = x0; x <= x1; ++x)
-        for (uint32_t k = offsets_[y * nx_ + x]; k < offsets_[y * nx_ + x + 1]; ++k) {
-          const uint32_t id = ids_[k];
-          if (seen_[id] == stamp_) continue;
-          seen_[id] = stamp_;
-          if (boxes_[id].overlaps(b) && !f(id)) return;
-        }
+    queryRows(b, [](long, long x0, long x1, long& ca, long& cb) {
+      ca = x0, cb = x1;
+      return true;
+    }, f);
   }
 
  private:
@@ -154,6 +124,30 @@ class BoxGrid {
   long cellY(double v) const {
     return std::clamp<long>(static_cast<long>((v - bounds_.min.y) * inv_y_), 0, ny_ - 1);
   }
+  // The queries: f(id) once for each item registered in the cells ca..cb of each row y of `box`'s cells
+  // that span(y, x0, x1, ca, cb) gives (false: none), its stored box meeting `box`; until f is false.
+  template <class Span, class F> void queryRows(const Box& box, Span&& span, F& f) const {
+    long x0, y0, x1, y1;
+    range(box, x0, y0, x1, y1);
+    ++stamp_;
+    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
+    for (long y = y0; y <= y1; ++y) {
+      long ca, cb;
+      if (!span(y, x0, x1, ca, cb)) continue;
+      // A row's cells lie one after another in ids_.
+      for (uint32_t k = offsets_[y * nx_ + ca]; k < offsets_[y * nx_ + cb + 1]; ++k) {
+        const uint32_t id = ids_[k];
+        if (seen_[id] == stamp_) continue;
+        seen_[id] = stamp_;
+        if (boxes_[id].overlaps(box) && !f(id)) return;
+      }
+    }
+  }
+
+  void registerRow(int id, long y, long ca, long cb) {
+    for (long x = ca; x <= cb; ++x) entries_.emplace_back(static_cast<uint32_t>(y * nx_ + x), static_cast<uint32_t>(id));
+  }
+
   // Keeps box b of `id`, grown by eps / 2 (so that boxes within eps overlap), and returns it.
   Box store(int id, Box b) {
     b.min -= Vec2{eps_ / 2};

@@ -1,7 +1,6 @@
 #include "segment_sweep.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <iterator>
 #include <set>
 
@@ -10,47 +9,6 @@ namespace {
 
 using Segment = std::pair<Vec2, Vec2>;
 
-// a + b = s + e exactly (Knuth's branch-free TwoSum).
-void twoSum(double a, double b, double& s, double& e) {
-  s = a + b;
-  const double bv = s - a, av = s - bv;
-  e = (a - av) + (b - bv);
-}
-
-// Sign of the turn a→b→c, exact (barring underflow): +1 left, -1 right, 0 collinear.
-int exactOrient(Vec2 a, Vec2 b, Vec2 c) {
-  const double l = (b.x - a.x) * (c.y - a.y), r = (b.y - a.y) * (c.x - a.x);
-  const double det = l - r;
-  // Shewchuk's static filter bound for orient2d, as in orient (geometry.cpp).
-  const double bound = 3.3306690738754716e-16 * (std::abs(l) + std::abs(r));
-  if (det > bound) return 1;
-  if (det < -bound) return -1;
-  // A zero difference in each product (a repeated point, an axis-parallel pair): exactly collinear.
-  if ((b.x == a.x || c.y == a.y) && (b.y == a.y || c.x == a.x)) return 0;
-  // Exactly: each difference is the sum of two doubles, each product of parts the sum of two (fma);
-  // the 16 terms are summed into a nonoverlapping expansion (Shewchuk's Grow-Expansion), whose largest
-  // nonzero component has the sign of the sum.
-  double bx[2], cy[2], by[2], cx[2];
-  twoSum(b.x, -a.x, bx[0], bx[1]);
-  twoSum(c.y, -a.y, cy[0], cy[1]);
-  twoSum(b.y, -a.y, by[0], by[1]);
-  twoSum(c.x, -a.x, cx[0], cx[1]);
-  double h[16];
-  int m = 0;
-  auto grow = [&](double q) {
-    for (int k = 0; k < m; ++k) twoSum(q, h[k], q, h[k]);
-    h[m++] = q;
-  };
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) {
-      const double p = bx[i] * cy[j], q = by[i] * cx[j];
-      grow(p), grow(std::fma(bx[i], cy[j], -p));
-      grow(-q), grow(-std::fma(by[i], cx[j], -q));
-    }
-  while (m > 0 && h[m - 1] == 0) --m;
-  return m == 0 ? 0 : (h[m - 1] > 0 ? 1 : -1);
-}
-
 // The sweep order: by x, then by y (a sweep line turned by an infinitesimal angle, so that a vertical
 // segment is swept from its lower end to its upper one).
 bool before(Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); }
@@ -58,8 +16,8 @@ bool before(Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); }
 // Whether two segments (each from its first end point in sweep order) meet anywhere but at an end
 // point they share.
 bool meet(const Segment& s, const Segment& t) {
-  const int o1 = exactOrient(t.first, t.second, s.first), o2 = exactOrient(t.first, t.second, s.second);
-  const int o3 = exactOrient(s.first, s.second, t.first), o4 = exactOrient(s.first, s.second, t.second);
+  const int o1 = orient(t.first, t.second, s.first), o2 = orient(t.first, t.second, s.second);
+  const int o3 = orient(s.first, s.second, t.first), o4 = orient(s.first, s.second, t.second);
   if (o1 * o2 > 0 || o3 * o4 > 0) return false;
   if (o1 == 0 && o2 == 0) {
     // Collinear: they overlap unless one ends at or before where the other starts.
@@ -81,8 +39,8 @@ struct Below {
     const bool i_later = !before((*segments)[i].first, (*segments)[j].first);
     const Segment& later = (*segments)[i_later ? i : j];
     const Segment& other = (*segments)[i_later ? j : i];
-    int side = exactOrient(other.first, other.second, later.first);
-    if (side == 0 && later.first == other.first) side = exactOrient(other.first, other.second, later.second);
+    int side = orient(other.first, other.second, later.first);
+    if (side == 0 && later.first == other.first) side = orient(other.first, other.second, later.second);
     if (side == 0) {
       *met = true;
       return i < j;

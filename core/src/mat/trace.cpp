@@ -72,6 +72,7 @@ struct Tracer {
   std::vector<Vec2> hole_point;
   BoxGrid hole_points;
   std::vector<int> hole_seen;  // hole_seen[h] == the number of the trace that last solved hole h
+  bool hasHoles() const { return hole_point.size() > 1; }
   std::vector<int> tested;  // tested[g] == the number of the trace that last solved for element g
   std::vector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
   std::vector<int> inward;  // searchPiece: the elements in a piece's end disc
@@ -121,7 +122,7 @@ struct Tracer {
     }
     loop_begin.push_back(static_cast<int>(el.size()));
     hole_seen.assign(hole_point.size(), -1);
-    if (hole_point.size() < 2) return;
+    if (!hasHoles()) return;
     Box hb;
     for (size_t h = 1; h < hole_point.size(); ++h) hb.add(hole_point[h]);
     hole_points = BoxGrid(hb, hole_point.size());
@@ -259,9 +260,15 @@ struct Tracer {
   bool atDistance(int e, Vec2 x, double r, double slack, double foot_slack) const {
     const Vec2 q = closestPoint(el[e], x);
     if (std::abs(distance(q, x) - r) > slack) return false;
+    return footAt(e, x, q, foot_slack);
+  }
+
+  // Whether the foot of x on element e's line or circle lies within foot_slack of q, e's nearest point
+  // to x: on the element, up to that slack. A reflex vertex is its own foot; at an arc's centre every
+  // point of the arc is a foot.
+  bool footAt(int e, Vec2 x, Vec2 q, double foot_slack) const {
     if (el[e].kind == MatElement::Kind::ReflexVertex) return true;
     const Site& s = sites[e];
-    // At an arc's centre every point of the arc is a foot.
     if (s.kind == Site::Kind::Circle && distance(x, s.p) <= near()) return true;
     const Vec2 foot = s.kind == Site::Kind::Line
                           ? x - s.n * s.dist(x)
@@ -471,42 +478,23 @@ struct Tracer {
       walked[g] = trace_count;
       walk(g);
     }
-    if (hole_point.size() < 2) return;
+    if (!hasHoles()) return;
     auto visit = [&](int h) {
       if (h == el[right].loop || h == el[left].loop || hole_seen[h] == trace_count) return;
       hole_seen[h] = trace_count;
       for (int g = loop_begin[h]; g < loop_begin[h + 1]; ++g) solveOnce(g);
     };
-    auto point_near = [&](Vec2 p) {
-      if (!straight) return distance(p, pm) <= reach_of_piece;
-      const Vec2 q = closestOnSegment(p, pa, pb);
-      return dot(p - q, p - q) <= r2;
-    };
-    Box box;
-    if (straight) {
-      hole_points.queryCapsule(pa, pb, reach_of_piece, [&](int h) {
-        if (point_near(hole_point[h])) visit(h);
-        return true;
-      });
-      return;
-    }
-    box.add(pm - Vec2{reach_of_piece});
-    box.add(pm + Vec2{reach_of_piece});
-    hole_points.query(box, [&](int h) {
-      if (point_near(hole_point[h])) visit(h);
+    auto test = [&](int h) {
+      const Vec2 p = hole_point[h];
+      const Vec2 q = straight ? closestOnSegment(p, pa, pb) : pm;
+      if (dot(p - q, p - q) <= r2) visit(h);
       return true;
-    });
-  }
-
-  // Whether the foot of x on element e's line or circle lies on the element (up to near()).
-  bool footOn(int e, Vec2 x) const {
-    const MatElement& m = el[e];
-    if (m.kind == MatElement::Kind::ReflexVertex) return true;
-    const Site& s = sites[e];
-    if (s.kind == Site::Kind::Circle && distance(x, s.p) <= near()) return true;
-    const Vec2 foot = s.kind == Site::Kind::Line ? x - s.n * s.dist(x)
-                                                 : s.p + s.radius * (x - s.p) / std::max(distance(x, s.p), 1e-300);
-    return distance(foot, closestPoint(m, foot)) <= near();
+    };
+    if (straight) {
+      hole_points.queryCapsule(pa, pb, reach_of_piece, test);
+    } else {
+      hole_points.queryDisc(pm, reach_of_piece, test);
+    }
   }
 
   // A lower bound of the squared distance from element g to the segment [a, b]: exact for lines and
@@ -761,7 +749,8 @@ struct Tracer {
     // discs all touch at the joint: there is nothing to leave).
     auto feetOn = [&](double t) {
       const Vec2 x = e.bis.curve.at(t);
-      return flat || (footOn(right, x) && footOn(left, x));
+      auto on = [&](int v) { return footAt(v, x, closestPoint(el[v], x), near()); };
+      return flat || (on(right) && on(left));
     };
     int pieces = 0;
     for (double done = 0.0; done < best && done < s_max; ++pieces) {
