@@ -2,6 +2,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Boost REQUIRED)
 pkg_check_modules(DIME REQUIRED IMPORTED_TARGET dime)
 
 # One folder per stage (DESIGN.md); every .cpp in a stage folder belongs to the library.
@@ -18,7 +19,7 @@ file(GLOB MATMESH_SOURCES CONFIGURE_DEPENDS
 add_library(matmesh STATIC ${MATMESH_SOURCES})
 add_library(matmesh::matmesh ALIAS matmesh)
 target_include_directories(matmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(matmesh PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml PkgConfig::DIME)
+target_link_libraries(matmesh PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml PkgConfig::DIME Boost::headers)
 
 file(GLOB MATMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(matmesh-cli ${MATMESH_CLI_SOURCES})

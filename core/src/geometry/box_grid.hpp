@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,8 @@ class BoxGrid {
     ny_ = std::clamp<long>(static_cast<long>(size.y / cell) + 1, 1, 4096);
     inv_x_ = size.x > 0 ? nx_ / size.x : 0;
     inv_y_ = size.y > 0 ? ny_ / size.y : 0;
+    boxes_.reserve(count);
+    entries_.reserve(2 * count);
   }
 
   /// Adds box `b` under `id` (ids are small dense integers, 0..count-1).
@@ -107,6 +110,35 @@ class BoxGrid {
       ca = std::max(x0, cellX(c.x - half)), cb = std::min(x1, cellX(c.x + half));
       return ca <= cb;
     }, f);
+  }
+
+  /// Calls f(id) once for each item registered in the (2k + 1)² cells about p's cell (fewer at the
+  /// grid's sides) and returns a distance from p within which every item lies in those cells: an item
+  /// not visited is at least that far from p (infinite where the cells reach all sides). When f returns
+  /// false, the visit stops and the distance is 0.
+  template <class F> double queryRing(Vec2 p, long k, F&& f) const {
+    const long cx = cellX(p.x), cy = cellY(p.y);
+    const long x0 = std::max(cx - k, 0L), x1 = std::min(cx + k, nx_ - 1);
+    const long y0 = std::max(cy - k, 0L), y1 = std::min(cy + k, ny_ - 1);
+    ++stamp_;
+    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
+    for (long y = y0; y <= y1; ++y) {
+      for (uint32_t i = offsets_[y * nx_ + x0]; i < offsets_[y * nx_ + x1 + 1]; ++i) {
+        const uint32_t id = ids_[i];
+        if (seen_[id] == stamp_) continue;
+        seen_[id] = stamp_;
+        if (!f(id)) return 0.0;
+      }
+    }
+    // The block's sides inside the grid; a cell's side is taken a little inward, as the cell of a
+    // coordinate is computed by a rounded product.
+    const double w = bounds_.size().x / nx_, h = bounds_.size().y / ny_;
+    double reach = std::numeric_limits<double>::infinity();
+    if (x0 > 0) reach = std::min(reach, p.x - (bounds_.min.x + (x0 + 0.001) * w));
+    if (x1 < nx_ - 1) reach = std::min(reach, bounds_.min.x + (x1 + 0.999) * w - p.x);
+    if (y0 > 0) reach = std::min(reach, p.y - (bounds_.min.y + (y0 + 0.001) * h));
+    if (y1 < ny_ - 1) reach = std::min(reach, bounds_.min.y + (y1 + 0.999) * h - p.y);
+    return std::max(reach, 0.0);
   }
 
   /// Calls f(id) once for each inserted box overlapping `b`; stops early when f returns false.

@@ -78,22 +78,23 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   m.tolerance = tol;
   const auto& el = m.elements;
   const double ta = params.threshold_angle_deg * kPi / 180.0;
+  // A failed axis keeps only the error and the elements (given back for another tolerance).
   auto fail = [&](const std::string& what) {
     MedialAxis bad;
     bad.error = what;
+    bad.elements = std::move(m.elements);
     return bad;
   };
 
   // Branch points: one per node; initial ones are added where branches are split.
   m.branch_points.reserve(d.nodes.size() + d.edges.size() / 4);
-  m.branches.reserve(d.edges.size() + d.edges.size() / 4);
   std::vector<int> convex_ok(d.nodes.size(), 0);
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     const auto& n = d.nodes[i];
     BranchPoint p;
     p.position = n.x;
     p.h = n.r;
-    p.elements = n.elements;
+    p.elements.assign(n.elements.begin(), n.elements.end());
     std::sort(p.elements.begin(), p.elements.end());
     if (n.boundary) {
       const int q = n.elements.front(), e = n.elements.back();
@@ -104,46 +105,54 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     m.branch_points.push_back(std::move(p));
   }
 
-  struct Piece {
-    int left, right;
-  };
-  std::vector<Piece> sides;
-  sides.reserve(m.branches.capacity());
-  auto addBranch = [&](const DiagramEdge& e, int from, int to, double t0, double t1) {
-    MaBranch b;
-    b.element_a = std::min(e.left, e.right);
-    b.element_b = std::max(e.left, e.right);
-    b.start = from;
-    b.end = to;
-    b.curve = e.bis.curve;
-    b.t0 = t0;
-    b.t1 = t1;
-    b.r = e.bis.r;
-    if (adjacent(el, e.left, e.right)) {
-      // Two neighbours on the loop: an MA branch only from a convex vertex within the threshold angle.
-      const int node = d.nodes[from].boundary ? from : to;
-      b.voronoi_edge = !(d.nodes[node].boundary && convex_ok[node]);
-    }
-    m.branches.push_back(b);
-    sides.push_back({e.left, e.right});
-  };
-  for (const auto& e : d.edges) {
+  // Which edges are Voronoi edges: between two neighbours on the loop, an edge is an MA branch only
+  // from a convex vertex within the threshold angle.
+  for (size_t i = 0; i < d.edges.size(); ++i) {
+    MaBranch& b = d.edges[i];
+    if (!adjacent(el, d.sides[i].left, d.sides[i].right)) continue;
+    const int node = d.nodes[b.start].boundary ? b.start : b.end;
+    b.voronoi_edge = !(d.nodes[node].boundary && convex_ok[node]);
+  }
+  // Edges with an interior minimum of r are split there, at an initial branch point each (numbered in
+  // edge order); the branches are the edges taken over and spread out in place from the back, each
+  // split edge's two pieces next to each other.
+  std::vector<std::pair<size_t, double>> splits;
+  for (size_t i = 0; i < d.edges.size(); ++i) {
+    const MaBranch& e = d.edges[i];
     double tm = 0;
-    if (interiorMinimum(e.bis, e.t_from, e.t_to, tol, tm)) {
-      BranchPoint p;
-      p.kind = BranchPoint::Kind::Initial;
-      p.position = e.bis.curve.at(tm);
-      p.h = e.bis.r(e.bis.curve, tm);
-      p.elements = {std::min(e.left, e.right), std::max(e.left, e.right)};
-      const int id = static_cast<int>(m.branch_points.size());
-      m.branch_points.push_back(std::move(p));
-      addBranch(e, e.from, id, e.t_from, tm);
-      addBranch(e, id, e.to, tm, e.t_to);
+    if (!interiorMinimum(Bisector{e.curve, e.r, true}, e.t0, e.t1, tol, tm)) continue;
+    BranchPoint p;
+    p.kind = BranchPoint::Kind::Initial;
+    p.position = e.curve.at(tm);
+    p.h = e.r(e.curve, tm);
+    p.elements = {e.element_a, e.element_b};
+    m.branch_points.push_back(std::move(p));
+    splits.push_back({i, tm});
+  }
+  const int first_split = static_cast<int>(d.nodes.size());
+  const size_t traced = d.edges.size();
+  m.branches = std::move(d.edges);
+  std::vector<EdgeSides> sides = std::move(d.sides);
+  m.branches.resize(traced + splits.size());
+  sides.resize(traced + splits.size());
+  for (size_t i = traced, w = m.branches.size(), k = splits.size(); i-- > 0;) {
+    const MaBranch b = m.branches[i];
+    const EdgeSides side = sides[i];
+    if (k > 0 && splits[k - 1].first == i) {
+      --k;
+      const int id = first_split + static_cast<int>(k);
+      MaBranch before = b, after = b;
+      before.end = after.start = id;
+      before.t1 = after.t0 = splits[k].second;
+      m.branches[--w] = after;
+      sides[w] = side;
+      m.branches[--w] = before;
+      sides[w] = side;
     } else {
-      addBranch(e, e.from, e.to, e.t_from, e.t_to);
+      m.branches[--w] = b;
+      sides[w] = side;
     }
   }
-  d.edges = {};  // the branches have them (peak memory)
   {
     std::vector<int> degree(m.branch_points.size(), 0);
     for (const auto& b : m.branches) ++degree[b.start], ++degree[b.end];

@@ -6,6 +6,8 @@
 
 #include "sites.hpp"
 
+#include <boost/container/small_vector.hpp>
+
 #include <cmath>
 #include <vector>
 
@@ -38,30 +40,36 @@ Vec2 unitTangent(const MatElement& e, bool at_end);
 /// (of two, as for two half circles, the one nearer `near`).
 bool flatJoint(const std::vector<MatElement>& el, int a, int b, Vec2 near, Vec2* at);
 
+/// The elements about a node: two or three at almost every one, kept inline (one allocation less per
+/// node; the allocations cost a tenth of the tracing where every node had its own).
+using NodeElements = boost::container::small_vector<int, 4>;
+
 struct DiagramNode {
   Vec2 x;
   double r = 0.0;
   /// Elements at distance r, counter-clockwise around x. A boundary vertex lists the element starting
   /// there first and the one ending there last (a reflex vertex element between them).
-  std::vector<int> elements;
+  NodeElements elements;
   bool boundary = false;
 };
 
-struct DiagramEdge {
-  int from = -1, to = -1;
-  int left = -1, right = -1;  // elements on either side, walking from `from` to `to`
-  Bisector bis;
-  double t_from = 0.0, t_to = 0.0;
+/// The elements on either side of an edge, walking from its start to its end.
+struct EdgeSides {
+  int left = -1, right = -1;
 };
 
+/// Edges are the branches as traced, start to end (voronoi_edge not yet decided), sides[i] the sides of
+/// edges[i]: the MedialAxis takes them over, so that the branches are not held twice.
 struct Diagram {
   std::vector<DiagramNode> nodes;
-  std::vector<DiagramEdge> edges;
+  std::vector<MaBranch> edges;
+  std::vector<EdgeSides> sides;
 };
 
 /// Branches (split at interior minima of r: initial branch points), branch point kinds from the radius
 /// function, Voronoi edges (at reflex and flat vertices and above-TA convex vertices), offset stages
-/// and the half-edge regions. `tol` is the absolute tolerance of the tracing.
+/// and the half-edge regions. `tol` is the absolute tolerance of the tracing. On failure the axis has
+/// the error and the elements.
 MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, const MatParams& params);
 
 }  // namespace matmesh::mat

@@ -33,22 +33,26 @@
 #include <deque>
 #include <map>
 #include <sstream>
-#include <unordered_map>
 
 namespace matmesh {
 namespace {
 
 using mat::Site;
 
-struct Node {
-  Vec2 x;
-  double r = 0.0;
-  std::vector<int> order;  // elements counter-clockwise around x (boundary nodes: see startNodes)
-  std::vector<char> attached;  // attached[i]: the edge between order[i] and order[i+1] is known
-  bool boundary = false;
-};
+using mat::NodeElements;
 
-using Edge = mat::DiagramEdge;
+// A node's elements counter-clockwise around it (boundary nodes: see startNodes) are the diagram's.
+using Node = mat::DiagramNode;
+// attached[i]: the edge from a node's elements[i] to elements[i + 1] is known.
+using Attached = boost::container::small_vector<char, 4>;
+
+// A branch being traced from node `from` to `to`, between elements `left` and `right`.
+struct Edge {
+  int from = -1, to = -1;
+  int left = -1, right = -1;
+  mat::Bisector bis;
+  double t_from = 0.0, t_to = 0.0;
+};
 
 Box elementBox(const MatElement& e) {
   Box b;
@@ -78,11 +82,14 @@ struct Tracer {
   std::vector<int> inward;  // searchPiece: the elements in a piece's end disc
   int trace_count = 0;
   std::vector<Node> nodes;
-  std::vector<Edge> edges;
+  std::vector<Attached> attached;  // of nodes[i]
+  std::vector<MaBranch> edges;
+  std::vector<mat::EdgeSides> sides;  // of edges[i]
   // Nodes by position: cells of side 8 near(), so that the nodes within near() of a point lie in its
-  // own cell or, near a cell's side, in up to 2 × 2 cells; each cell keeps its nodes as a chain
-  // through `next_in_cell`.
-  std::unordered_map<long long, int> grid;
+  // own cell or, near a cell's side, in up to 2 × 2 cells. Cells are hashed into `buckets` (a power of
+  // two, about four per element), each the head of a chain of nodes through `next_in_cell`; cells
+  // sharing a bucket share its chain, which positions tell apart.
+  std::vector<int> buckets;
   std::vector<int> next_in_cell;
   double cell = 1.0;
   // A branch to trace: between elements `right` and `left` of the node (counter-clockwise), looked up
@@ -90,19 +97,36 @@ struct Tracer {
   struct Job {
     int node, right, left;
   };
-  std::vector<std::vector<int>> nodes_of;  // nodes_of[e]: the interior and boundary nodes at element e
+  // The interior and boundary nodes at element e: a chain through `links` from first_link[e], of
+  // link_count[e] nodes.
+  struct Link {
+    int node, next;
+  };
+  std::vector<Link> links;
+  std::vector<int> first_link, link_count;
+  void link(int e, int node) {
+    links.push_back({node, first_link[e]});
+    first_link[e] = static_cast<int>(links.size()) - 1;
+    ++link_count[e];
+  }
   std::deque<Job> jobs;
   std::string error;
 
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
       : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
         hole_points(Box{{0, 0}, {1, 1}}, 1), tested(elements.size(), -1), walked(elements.size(), -1),
-        cell(std::max(8 * near(), 1e-300)), nodes_of(elements.size()) {
+        cell(std::max(8 * near(), 1e-300)), first_link(elements.size(), -1), link_count(elements.size(), 0) {
     // About one boundary vertex and two interior nodes per element, three edges per node.
     nodes.reserve(3 * elements.size());
+    attached.reserve(3 * elements.size());
+    links.reserve(8 * elements.size());
     next_in_cell.reserve(3 * elements.size());
     edges.reserve(4 * elements.size());
-    grid.reserve(3 * elements.size());
+    sides.reserve(4 * elements.size());
+    size_t bucket_count = 64;
+    while (bucket_count < 4 * elements.size()) bucket_count *= 2;
+    buckets.assign(bucket_count, -1);
+    sites.reserve(el.size());
     for (int i = 0; i < static_cast<int>(el.size()); ++i) {
       sites.push_back(mat::siteOf(el[i]));
       mean_length += distance(el[i].start, el[i].end);
@@ -151,7 +175,11 @@ struct Tracer {
   // Two computed positions of one Voronoi vertex sharing three or more elements (see vertexSpread).
   double reach(double r) const { return mat::vertexSpread(r, tol); }
 
-  long long key(long long i, long long j) const { return i * 73856093LL ^ j * 19349663LL; }
+  size_t bucket(long long i, long long j) const {
+    const unsigned long long h = static_cast<unsigned long long>(i) * 0x9E3779B97F4A7C15ULL ^
+                                 static_cast<unsigned long long>(j) * 0xC2B2AE3D27D4EB4FULL;
+    return (h ^ h >> 29) & (buckets.size() - 1);
+  }
 
   int findNode(Vec2 x, int except) const {
     // The cells met by the box of half-width near() about x.
@@ -161,9 +189,7 @@ struct Tracer {
     const long long j1 = static_cast<long long>(std::floor((x.y + near()) / cell));
     for (long long i = i0; i <= i1; ++i) {
       for (long long j = j0; j <= j1; ++j) {
-        const auto it = grid.find(key(i, j));
-        if (it == grid.end()) continue;
-        for (int n = it->second; n >= 0; n = next_in_cell[n]) {
+        for (int n = buckets[bucket(i, j)]; n >= 0; n = next_in_cell[n]) {
           if (n != except && distance(nodes[n].x, x) <= near()) return n;
         }
       }
@@ -171,19 +197,21 @@ struct Tracer {
     return -1;
   }
 
+  // Adds node n, none of its edges attached yet.
   int addNode(Node n) {
     const int id = static_cast<int>(nodes.size());
     const long long i = static_cast<long long>(std::floor(n.x.x / cell));
     const long long j = static_cast<long long>(std::floor(n.x.y / cell));
-    const auto [it, added] = grid.try_emplace(key(i, j), id);
-    next_in_cell.push_back(added ? -1 : it->second);
-    it->second = id;
-    for (int e : n.order) nodes_of[e].push_back(id);
+    int& head = buckets[bucket(i, j)];
+    next_in_cell.push_back(head);
+    head = id;
+    for (int e : n.elements) link(e, id);
+    attached.emplace_back(n.elements.size(), 0);
     nodes.push_back(std::move(n));
     return id;
   }
 
-  static int slotOf(const std::vector<int>& order, int a, int b) {
+  static int slotOf(const NodeElements& order, int a, int b) {
     const int k = static_cast<int>(order.size());
     for (int s = 0; s < k; ++s) {
       if (order[s] == a && order[(s + 1) % k] == b) return s;
@@ -193,18 +221,19 @@ struct Tracer {
 
   // An interior node within reach(r) of x at radius r sharing at least three of the elements `around`:
   // the same vertex computed from another triple.
-  int sameVertex(Vec2 x, double r, const std::vector<int>& around, int except) const {
+  int sameVertex(Vec2 x, double r, const NodeElements& around, int except) const {
     if (around.size() < 3) return -1;
     int pivot = around[0];
     for (int e : around) {
-      if (nodes_of[e].size() < nodes_of[pivot].size()) pivot = e;
+      if (link_count[e] < link_count[pivot]) pivot = e;
     }
     int best = -1;
-    for (int id : nodes_of[pivot]) {
+    for (int k = first_link[pivot]; k >= 0; k = links[k].next) {
+      const int id = links[k].node;
       const Node& m = nodes[id];
       if (id == except || m.boundary || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) continue;
       int common = 0;
-      for (int e : around) common += std::find(m.order.begin(), m.order.end(), e) != m.order.end();
+      for (int e : around) common += std::find(m.elements.begin(), m.elements.end(), e) != m.elements.end();
       if (common >= 3 && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
     }
     return best;
@@ -213,30 +242,30 @@ struct Tracer {
   // Gives interior node `id` the elements of its order and `more`, re-sorted around it; the branches
   // already attached keep their element pairs, and the new pairs become jobs. False when an attached
   // pair is no longer adjacent (the node's branches are inconsistent).
-  bool merge(int id, const std::vector<int>& more) {
+  bool merge(int id, const NodeElements& more) {
     Node& n = nodes[id];
-    std::vector<int> all = n.order;
+    NodeElements all = n.elements;
     for (int e : more) {
       if (std::find(all.begin(), all.end(), e) == all.end()) {
         all.push_back(e);
-        nodes_of[e].push_back(id);
+        link(e, id);
       }
     }
     std::vector<Foot> feet;
     for (int e : all) feet.push_back(footOf(e, n.x));
-    const std::vector<int> order = orderFeet(std::move(feet));
-    std::vector<char> attached(order.size(), 0);
-    const int k = static_cast<int>(n.order.size());
+    const NodeElements order = orderFeet(feet);
+    Attached now(order.size(), 0);
+    const int k = static_cast<int>(n.elements.size());
     for (int s = 0; s < k; ++s) {
-      if (!n.attached[s]) continue;
-      const int found = slotOf(order, n.order[s], n.order[(s + 1) % k]);
+      if (!attached[id][s]) continue;
+      const int found = slotOf(order, n.elements[s], n.elements[(s + 1) % k]);
       if (found < 0) return false;
-      attached[found] = 1;
+      now[found] = 1;
     }
-    n.order = order;
-    n.attached = attached;
+    n.elements = order;
+    attached[id] = now;
     for (size_t s = 0; s < order.size(); ++s) {
-      if (!attached[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
+      if (!now[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
     }
     return true;
   }
@@ -248,6 +277,7 @@ struct Tracer {
     double angle;
     Vec2 q;
   };
+  mutable std::vector<Foot> feet_;  // aroundPoint's, reused (an allocation per branch point otherwise)
   // Element e is at distance r from x as itself: its nearest point at distance r, and for a line or arc
   // the foot of the perpendicular on its supporting curve at that point (up to near()). A segment whose
   // nearest point is its end point counts only on its normal there: off the normal, the nearer element
@@ -300,8 +330,9 @@ struct Tracer {
     return true;
   }
 
-  std::vector<int> aroundPoint(Vec2 x, double r, int a, int b, int c) const {
-    std::vector<Foot> feet;
+  NodeElements aroundPoint(Vec2 x, double r, int a, int b, int c) const {
+    std::vector<Foot>& feet = feet_;
+    feet.clear();
     index.queryDisc(x, r + near(), [&](int e) {
       if (e == a || e == b || e == c || (atDistance(e, x, r, extra(), extra()) && onLocus(e, x, {a, b, c}))) {
         feet.push_back(footOf(e, x));
@@ -313,12 +344,12 @@ struct Tracer {
         feet.push_back(footOf(e, x));
       }
     }
-    return orderFeet(std::move(feet));
+    return orderFeet(feet);
   }
 
   // Counter-clockwise by angle; a run of feet at one shared nearest point (a vertex) in loop order, the
-  // run kept whole across the angle cut at ±π.
-  std::vector<int> orderFeet(std::vector<Foot> feet) const {
+  // run kept whole across the angle cut at ±π. Re-orders `feet`.
+  NodeElements orderFeet(std::vector<Foot>& feet) const {
     std::sort(feet.begin(), feet.end(), [](const Foot& f, const Foot& g) { return f.angle < g.angle; });
     for (size_t i = 0; i < feet.size(); ++i) {
       if (distance(feet[i].q, feet[(i + feet.size() - 1) % feet.size()].q) > near()) {
@@ -326,34 +357,40 @@ struct Tracer {
         break;
       }
     }
-    std::vector<int> out;
+    NodeElements out;
+    out.reserve(feet.size());
+    auto inRun = [&](size_t i, size_t j, int e) {
+      for (size_t k = i; k < j; ++k) {
+        if (feet[k].e == e) return true;
+      }
+      return false;
+    };
     for (size_t i = 0; i < feet.size();) {
       size_t j = i + 1;
       while (j < feet.size() && distance(feet[j].q, feet[i].q) <= near()) ++j;
-      std::vector<int> run;
-      for (size_t k = i; k < j; ++k) run.push_back(feet[k].e);
-      if (run.size() > 1) {
+      const size_t begin = out.size();
+      for (size_t k = i; k < j; ++k) out.push_back(feet[k].e);
+      if (j - i > 1) {
         // The chain starts at the element whose predecessor is not in the run; where the run is a
         // whole loop (two half circles) at the one ending at the shared point.
         int head = -1;
-        for (int e : run) {
-          if (std::find(run.begin(), run.end(), el[e].prev) == run.end()) head = e;
+        for (size_t k = i; k < j; ++k) {
+          if (!inRun(i, j, el[feet[k].e].prev)) head = feet[k].e;
         }
         if (head < 0) {
-          head = run[0];
-          for (int e : run) {
-            if (distance(el[e].end, feet[i].q) < distance(el[head].end, feet[i].q)) head = e;
+          head = feet[i].e;
+          for (size_t k = i; k < j; ++k) {
+            if (distance(el[feet[k].e].end, feet[i].q) < distance(el[head].end, feet[i].q)) head = feet[k].e;
           }
         }
-        std::vector<int> chain{head};
-        while (chain.size() < run.size()) {
-          const int nx = el[chain.back()].next;
-          if (std::find(run.begin(), run.end(), nx) == run.end()) break;
-          chain.push_back(nx);
+        // The run in chain order from the head, where the chain takes in all of it.
+        size_t length = 1;
+        for (int e = el[head].next; length < j - i && inRun(i, j, e); e = el[e].next) ++length;
+        if (length == j - i) {
+          int e = head;
+          for (size_t k = begin; k < out.size(); ++k, e = el[e].next) out[k] = e;
         }
-        if (chain.size() == run.size()) run = chain;
       }
-      out.insert(out.end(), run.begin(), run.end());
       i = j;
     }
     return out;
@@ -605,8 +642,8 @@ struct Tracer {
   // Follows S(a, b) from node `from` in direction dir; returns the end node id, or -1 with `error` set.
   void trace(int from, int slot) {
     Node& n = nodes[from];
-    const int k = static_cast<int>(n.order.size());
-    const int right = n.order[slot], left = n.order[(slot + 1) % k];
+    const int k = static_cast<int>(n.elements.size());
+    const int right = n.elements[slot], left = n.elements[(slot + 1) % k];
     const Vec2 x0 = n.x;
     Edge e;
     e.from = from;
@@ -658,7 +695,7 @@ struct Tracer {
       const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
       if (!(s > 0) || s > s_max || distance(x, x0) <= near() || s >= best) return;
       // Another computed position of the start vertex itself (see reach).
-      const auto& at_start = nodes[from].order;
+      const auto& at_start = nodes[from].elements;
       const bool own = std::find(at_start.begin(), at_start.end(), g) != at_start.end();
       if (own && distance(x, x0) <= reach(nodes[from].r)) return;
       if (!equidistantFrom(right, x, r, slack) || !equidistantFrom(left, x, r, slack)) return;
@@ -729,7 +766,7 @@ struct Tracer {
         solve(g);
       }
     };
-    for (int g : nodes[from].order) solveOnce(g);
+    for (int g : nodes[from].elements) solveOnce(g);
     for (int v : {right, left}) {
       for (int g : {el[v].prev, el[v].next}) solveOnce(g);
     }
@@ -738,6 +775,24 @@ struct Tracer {
     // the last piece overshoots the end by less (its disc takes in fewer elements) than with doubling
     // (measured: 14 % fewer instructions on a plate of 10⁴ segments, 9 % on a star).
     double grow = min_length / 2;
+    // Every element not solved yet is at least `gap` from x0 (the nearest one in the grid cells about
+    // x0, or how far those cells reach): a disc at arc length l along the branch has its centre within
+    // l of x0 and a radius of at most r0 + l (r is 1-Lipschitz), so none of them reaches into the discs
+    // of the first (gap - r0) / 2, which need no search. A branch from a reflex vertex starts with no
+    // end known and would otherwise grow several pieces across the empty space before it.
+    double clear = 0.0;
+    if (!std::isfinite(best)) {
+      // Where long elements crowd the cells (a star's spikes), the look-up would cost more than the
+      // pieces it saves: it gives up after a few elements.
+      double d2 = std::numeric_limits<double>::infinity();
+      int looked = 0;
+      const double reach = index.queryRing(x0, 1, [&](int g) {
+        if (tested[g] != trace_count) d2 = std::min(d2, squaredDistance(g, x0));
+        return ++looked < 32;
+      });
+      const double r0 = std::max(nodes[from].r, e.bis.r(e.bis.curve, t0));
+      clear = (std::min(reach, std::sqrt(d2)) - r0) / 2 - near();
+    }
     // The radius never falls below its start, where an ill-conditioned conic (two nearly tangent
     // circles of large radii) can put it a little below 0 at a boundary vertex.
     const double r_floor = std::min(-near(), e.bis.r(e.bis.curve, t0) - near());
@@ -772,16 +827,20 @@ struct Tracer {
       const bool jump = std::isfinite(best) &&
                         e.bis.r(e.bis.curve, t0 + dir * best) <= 2 * std::max(r_at, min_length) &&
                         valid(ta, t0 + dir * best);
+      // The first piece spans the empty start; the growth starts after it, as the end is often just
+      // beyond (a reflex vertex's normal across a gap as wide as the gap to its nearest element).
+      const bool empty = !jump && pieces == 0 && clear > grow;
       if (!jump) {
-        // About `grow` long (conic parameters are angles), and on the valid part of the curve.
+        // About `length` long (conic parameters are angles), and on the valid part of the curve.
+        const double length = empty ? clear : grow;
         if (e.bis.curve.kind != MaCurve::Kind::Line) {
-          ds = std::min(ds, grow / std::max(e.bis.curve.rho(ta), 1e-300));
-          while (ds > 1e-300 && lengthBound(e.bis.curve, ta, ta + dir * ds) > grow) ds /= 2;
+          ds = std::min(ds, length / std::max(e.bis.curve.rho(ta), 1e-300));
+          while (ds > 1e-300 && lengthBound(e.bis.curve, ta, ta + dir * ds) > length) ds /= 2;
         } else {
-          ds = std::min(ds, grow);
+          ds = std::min(ds, length);
         }
         while (ds > min_length / 2 && !valid(ta, ta + dir * ds)) ds /= 2;
-        grow *= 1.5;
+        if (!empty) grow *= 1.5;
       }
       // A foot moves monotonically along the bisector, along a line or round a circle (conics are polar
       // about one element's centre, and the other element is a line or a circle about the other
@@ -809,7 +868,7 @@ struct Tracer {
       }
       const double tb = ta + dir * ds;
       auto endFound = [&] { return std::isfinite(best) ? t0 + dir * best : tb; };
-      searchPiece(e.bis, ta, tb, dir, right, left, solveOnce, endFound);
+      if (!empty) searchPiece(e.bis, ta, tb, dir, right, left, solveOnce, endFound);
       done += ds;
       if (leaves && done < best) {
         // Where a foot reaches the end of its element, the element continuing from there is as near:
@@ -834,7 +893,7 @@ struct Tracer {
     // A branch never ends where it starts (the start is found again at another computed position of
     // the vertex only when the tolerance merges distinct vertices).
     int to = findNode(bx, from);
-    std::vector<int> around;
+    NodeElements around;
     if (to < 0) {
       around = aroundPoint(bx, br, left, right, bg);
       to = sameVertex(bx, br, around, from);
@@ -843,12 +902,11 @@ struct Tracer {
       Node m;
       m.x = bx;
       m.r = br;
-      m.order = around;
-      m.attached.assign(m.order.size(), 0);
+      m.elements = around;
       to = addNode(std::move(m));
-      const auto& order = nodes[to].order;
+      const auto& order = nodes[to].elements;
       for (size_t s = 0; s < order.size(); ++s) jobs.push_back({to, order[s], order[(s + 1) % order.size()]});
-    } else if (!nodes[to].boundary && slotOf(nodes[to].order, left, right) < 0) {
+    } else if (!nodes[to].boundary && slotOf(nodes[to].elements, left, right) < 0) {
       // The arriving pair is not adjacent at the node found: the elements at the two computed
       // positions of the vertex differ by what the tolerance admits; the vertex has all of them.
       if (around.empty()) around = aroundPoint(bx, br, left, right, bg);
@@ -858,22 +916,32 @@ struct Tracer {
     e.t_to = e.bis.curve.param(nodes[to].x);
     // Arriving, the edge is the one from `left` to `right` counter-clockwise around the end node.
     Node& m = nodes[to];
-    const int found = slotOf(m.order, left, right);
-    if (found < 0 || m.attached[found]) {
+    const int found = slotOf(m.elements, left, right);
+    if (found < 0 || attached[to][found]) {
       std::ostringstream os;
       os << "branch of elements " << right << " and " << left << " arrives at a branch point that "
          << (found < 0 ? "does not have them adjacent" : "already has that branch") << " (its elements";
-      for (int x : m.order) os << " " << x;
+      for (int x : m.elements) os << " " << x;
       os << ")";
       return fail(os.str(), m.x);
     }
-    m.attached[found] = 1;
-    nodes[from].attached[slot] = 1;
+    attached[to][found] = 1;
+    attached[from][slot] = 1;
     if (e.bis.curve.kind != MaCurve::Kind::Line) {
       // Conic parameters are angles: keep t_to on the travelled side of t_from.
       e.t_to = e.t_from + dir * best;
     }
-    edges.push_back(e);
+    MaBranch b;
+    b.element_a = std::min(left, right);
+    b.element_b = std::max(left, right);
+    b.start = from;
+    b.end = to;
+    b.curve = e.bis.curve;
+    b.t0 = e.t_from;
+    b.t1 = e.t_to;
+    b.r = e.bis.r;
+    edges.push_back(b);
+    sides.push_back({left, right});
   }
 
   void fail(const std::string& what, Vec2 at) {
@@ -894,17 +962,16 @@ struct Tracer {
       n.boundary = true;
       if (nx.kind == MatElement::Kind::ReflexVertex) {
         // Reflex: the normals of the element ending here and of the one starting here.
-        n.order = {nx.next, p.next, i};
-        n.attached = {0, 0, 1};
+        n.elements = {nx.next, p.next, i};
       } else {
         if (p.next == i) continue;  // a full circle has no vertex
-        n.order = {p.next, i};
-        n.attached = {0, 1};
+        n.elements = {p.next, i};
       }
       const int id = addNode(std::move(n));
-      const auto& order = nodes[id].order;
+      attached[id].back() = 1;  // the outside, from the last element round to the first
+      const auto& order = nodes[id].elements;
       for (size_t s = 0; s < order.size(); ++s) {
-        if (!nodes[id].attached[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
+        if (!attached[id][s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
       }
     }
   }
@@ -914,14 +981,16 @@ struct Tracer {
     while (!jobs.empty() && error.empty()) {
       const Job j = jobs.front();
       jobs.pop_front();
-      const int slot = slotOf(nodes[j.node].order, j.right, j.left);
-      if (slot >= 0 && !nodes[j.node].attached[slot]) trace(j.node, slot);
+      const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
+      if (slot >= 0 && !attached[j.node][slot]) trace(j.node, slot);
     }
   }
 };
 
-// The medial axis traced at absolute tolerance tol, checked by its invariants.
-MedialAxis traceAxis(std::vector<MatElement> elements, double diag, double tol, const MatParams& params) {
+// The medial axis traced at absolute tolerance tol, checked by its invariants. The axis takes the
+// elements; where it fails, they are given back (not copied for each tolerance: they are a tenth of
+// the memory touched, and fresh memory costs more than the copying).
+MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol, const MatParams& params) {
   mat::Diagram d;
   {
     // The tracer's index and bookkeeping are freed before the MedialAxis is built (peak memory).
@@ -932,9 +1001,9 @@ MedialAxis traceAxis(std::vector<MatElement> elements, double diag, double tol, 
       bad.error = tracer.error;
       return bad;
     }
-    d.nodes.reserve(tracer.nodes.size());
-    for (auto& n : tracer.nodes) d.nodes.push_back({n.x, n.r, std::move(n.order), n.boundary});
+    d.nodes = std::move(tracer.nodes);
     d.edges = std::move(tracer.edges);
+    d.sides = std::move(tracer.sides);
   }
   MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params);
   // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
@@ -943,8 +1012,13 @@ MedialAxis traceAxis(std::vector<MatElement> elements, double diag, double tol, 
     if (!problems.empty()) {
       MedialAxis bad;
       bad.error = "inconsistent medial axis: " + problems.front();
-      return bad;
+      bad.elements = std::move(axis.elements);
+      axis = std::move(bad);
     }
+  }
+  if (!axis.error.empty()) {
+    elements = std::move(axis.elements);
+    axis.elements.clear();
   }
   return axis;
 }
@@ -971,7 +1045,7 @@ MedialAxis computeMedialAxis(const Shape& input, const MatParams& params) {
       }
     }
   }
-  const std::vector<MatElement> elements = matElements(shape);
+  std::vector<MatElement> elements = matElements(shape);
   const double tol = std::max(params.merge_tolerance, 1e-14) * (diag > 0 ? diag : 1.0);
   // Which positions are one branch point and which elements are at it are tolerance decisions; where
   // nearly co-circular elements make them inconsistent at one tolerance (a circle drawn as dozens of
