@@ -112,10 +112,10 @@ class BoxGrid {
     }, f);
   }
 
-  /// Calls f(id) once for each item registered in the (2k + 1)² cells about p's cell (fewer at the
-  /// grid's sides) and returns a distance from p within which every item lies in those cells: an item
-  /// not visited is at least that far from p (infinite where the cells reach all sides). When f returns
-  /// false, the visit stops and the distance is 0.
+  /// Calls f(id, box) once for each item registered in the (2k + 1)² cells about p's cell (fewer at
+  /// the grid's sides), with its stored box, and returns a distance from p within which every item lies
+  /// in those cells: an item not visited is at least that far from p (infinite where the cells reach
+  /// all sides). When f returns false, the visit stops and the distance is 0.
   template <class F> double queryRing(Vec2 p, long k, F&& f) const {
     const long cx = cellX(p.x), cy = cellY(p.y);
     const long x0 = std::max(cx - k, 0L), x1 = std::min(cx + k, nx_ - 1);
@@ -127,7 +127,7 @@ class BoxGrid {
         const uint32_t id = ids_[i];
         if (seen_[id] == stamp_) continue;
         seen_[id] = stamp_;
-        if (!f(id)) return 0.0;
+        if (!f(id, boxes_[id])) return 0.0;
       }
     }
     // The block's sides inside the grid; a cell's side is taken a little inward, as the cell of a

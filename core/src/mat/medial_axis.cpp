@@ -173,7 +173,7 @@ double RadiusFunction::operator()(const MaCurve& c, double t) const {
   switch (of) {
     case Of::T: return constant + slope * t;
     case Of::Rho: return constant + slope * c.rho(t);
-    case Of::Hypot: return constant + slope * std::hypot(base, t);
+    case Of::Hypot: return constant + slope * norm(Vec2{base, t});
   }
   return 0.0;
 }

@@ -209,9 +209,11 @@ void polish(const Site* s[3], Vec2& x0, double& r0) {
   Vec2 x = x0;
   double r = r0;
   double best = residual(x, r);
+  // At rounding level no step helps any more.
+  auto converged = [&] { return best <= 1e-15 * (std::abs(x.x) + std::abs(x.y) + std::abs(r)); };
   // The closed forms can be off by percents where the quadric cuts the line of the two planes at a
   // shallow angle; Newton converges from there in a few steps.
-  for (int it = 0; it < 8 && best > 0; ++it) {
+  for (int it = 0; it < 8 && !converged(); ++it) {
     Vec2 g[3];  // the gradients of the distances; the Jacobian's rows are (g_i, -1)
     for (int i = 0; i < 3; ++i) {
       g[i] = s[i]->n;
@@ -235,8 +237,6 @@ void polish(const Site* s[3], Vec2& x0, double& r0) {
     best = res;
     x0 = x;
     r0 = r;
-    // At rounding level no step helps any more.
-    if (best <= 1e-15 * (std::abs(x.x) + std::abs(x.y) + std::abs(r))) break;
   }
 }
 

@@ -786,8 +786,14 @@ struct Tracer {
       // pieces it saves: it gives up after a few elements.
       double d2 = std::numeric_limits<double>::infinity();
       int looked = 0;
-      const double reach = index.queryRing(x0, 1, [&](int g) {
-        if (tested[g] != trace_count) d2 = std::min(d2, squaredDistance(g, x0));
+      const double reach = index.queryRing(x0, 1, [&](int g, const Box& box) {
+        if (tested[g] != trace_count) {
+          // The distance to the element's box: a lower bound, exact for the axis-parallel lines of
+          // drawings, and cheap.
+          const double dx = std::max({box.min.x - x0.x, x0.x - box.max.x, 0.0});
+          const double dy = std::max({box.min.y - x0.y, x0.y - box.max.y, 0.0});
+          d2 = std::min(d2, dx * dx + dy * dy);
+        }
         return ++looked < 32;
       });
       const double r0 = std::max(nodes[from].r, e.bis.r(e.bis.curve, t0));
