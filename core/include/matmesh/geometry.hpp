@@ -57,11 +57,17 @@ struct Box {
 /// underflow): a floating-point filter, then an exact expansion where the filter cannot decide.
 int orient(Vec2 a, Vec2 b, Vec2 c);
 
-/// Distance from p to the closed segment [a, b].
-double distanceToSegment(Vec2 p, Vec2 a, Vec2 b);
+/// Closest point to p on the closed segment [a, b]. Inline: the medial axis takes millions.
+inline Vec2 closestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double len2 = dot(d, d);
+  if (len2 == 0.0) return a;
+  const double t = std::clamp(dot(p - a, d) / len2, 0.0, 1.0);
+  return a + t * d;
+}
 
-/// Closest point to p on the closed segment [a, b].
-Vec2 closestOnSegment(Vec2 p, Vec2 a, Vec2 b);
+/// Distance from p to the closed segment [a, b].
+inline double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) { return distance(p, closestOnSegment(p, a, b)); }
 
 /// Normalises an angle to [0, 2π).
 double normalizeAngle(double a);

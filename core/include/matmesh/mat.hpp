@@ -58,10 +58,20 @@ struct MatElement {
   bool operator==(const MatElement&) const = default;
 };
 
+/// Closest point of the closed arc element e to p.
+Vec2 closestPointOnArc(const MatElement& e, Vec2 p);
+/// Closest point of the closed element to p. Inline for lines and vertices: the medial axis and its
+/// checks take millions.
+inline Vec2 closestPoint(const MatElement& e, Vec2 p) {
+  switch (e.kind) {
+    case MatElement::Kind::Line: return closestOnSegment(p, e.start, e.end);
+    case MatElement::Kind::ReflexVertex: return e.center;
+    case MatElement::Kind::Arc: break;
+  }
+  return closestPointOnArc(e, p);
+}
 /// Distance from p to the closed element (a reflex vertex is a point).
-double distanceTo(const MatElement& e, Vec2 p);
-/// Closest point of the closed element to p.
-Vec2 closestPoint(const MatElement& e, Vec2 p);
+inline double distanceTo(const MatElement& e, Vec2 p) { return distance(p, closestPoint(e, p)); }
 
 /// An exact bisector curve, parametrised by t.
 ///  - Line: point(t) = origin + t·direction (unit direction).
@@ -99,6 +109,21 @@ struct RadiusFunction {
   double operator()(const MaCurve& c, double t) const;
   bool operator==(const RadiusFunction&) const = default;
 };
+
+// Inline: evaluated millions of times along the branches being traced.
+inline Vec2 MaCurve::at(double t) const {
+  if (kind == Kind::Line) return origin + t * direction;
+  return origin + rho(t) * Vec2{std::cos(t), std::sin(t)};
+}
+
+inline double RadiusFunction::operator()(const MaCurve& c, double t) const {
+  switch (of) {
+    case Of::T: return constant + slope * t;
+    case Of::Rho: return constant + slope * c.rho(t);
+    case Of::Hypot: return constant + slope * norm(Vec2{base, t});
+  }
+  return 0.0;
+}
 
 /// A branch point (3.2, Fig. 3) or, for the half-edge structure, a boundary vertex where only Voronoi
 /// edges start.

@@ -48,15 +48,6 @@ int orient(Vec2 a, Vec2 b, Vec2 c) {
   return m == 0 ? 0 : (h[m - 1] > 0 ? 1 : -1);
 }
 
-Vec2 closestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double len2 = dot(d, d);
-  if (len2 == 0.0) return a;
-  const double t = std::clamp(dot(p - a, d) / len2, 0.0, 1.0);
-  return a + t * d;
-}
-
-double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) { return distance(p, closestOnSegment(p, a, b)); }
 
 double normalizeAngle(double a) {
   a = std::fmod(a, 2 * kPi);

@@ -45,28 +45,19 @@ bool flatJoint(const std::vector<MatElement>& el, int a, int b, Vec2 near, Vec2*
 
 }  // namespace mat
 
-double distanceTo(const MatElement& e, Vec2 p) { return distance(p, closestPoint(e, p)); }
-
-Vec2 closestPoint(const MatElement& e, Vec2 p) {
-  switch (e.kind) {
-    case MatElement::Kind::Line: return closestOnSegment(p, e.start, e.end);
-    case MatElement::Kind::ReflexVertex: return e.center;
-    case MatElement::Kind::Arc: {
-      const Vec2 d = p - e.center;
-      const double a0 = std::atan2(e.start.y - e.center.y, e.start.x - e.center.x);
-      const double a1 = std::atan2(e.end.y - e.center.y, e.end.x - e.center.x);
-      const bool full = e.start == e.end;
-      if (norm(d) > 0) {
-        const double a = std::atan2(d.y, d.x);
-        // Inside the arc's angular span (measured in its sense from the start)?
-        const double span = full ? 2 * kPi : normalizeAngle(e.ccw ? a1 - a0 : a0 - a1);
-        const double at = normalizeAngle(e.ccw ? a - a0 : a0 - a);
-        if (full || at <= span) return e.center + e.radius * d / norm(d);
-      }
-      return distance(p, e.start) <= distance(p, e.end) ? e.start : e.end;
-    }
+Vec2 closestPointOnArc(const MatElement& e, Vec2 p) {
+  const Vec2 d = p - e.center;
+  const double a0 = std::atan2(e.start.y - e.center.y, e.start.x - e.center.x);
+  const double a1 = std::atan2(e.end.y - e.center.y, e.end.x - e.center.x);
+  const bool full = e.start == e.end;
+  if (norm(d) > 0) {
+    const double a = std::atan2(d.y, d.x);
+    // Inside the arc's angular span (measured in its sense from the start)?
+    const double span = full ? 2 * kPi : normalizeAngle(e.ccw ? a1 - a0 : a0 - a1);
+    const double at = normalizeAngle(e.ccw ? a - a0 : a0 - a);
+    if (full || at <= span) return e.center + e.radius * d / norm(d);
   }
-  return e.start;
+  return distance(p, e.start) <= distance(p, e.end) ? e.start : e.end;
 }
 
 std::vector<MatElement> matElements(const Shape& shape) {
@@ -154,10 +145,6 @@ double MaCurve::rho(double t) const {
   return num / (den0 + den1 * std::cos(t - axis));
 }
 
-Vec2 MaCurve::at(double t) const {
-  if (kind == Kind::Line) return origin + t * direction;
-  return origin + rho(t) * Vec2{std::cos(t), std::sin(t)};
-}
 
 double MaCurve::param(Vec2 p) const {
   if (kind == Kind::Line) return dot(p - origin, direction);
@@ -169,14 +156,6 @@ double MaCurve::eccentricity() const {
   return std::abs(den1 / den0);
 }
 
-double RadiusFunction::operator()(const MaCurve& c, double t) const {
-  switch (of) {
-    case Of::T: return constant + slope * t;
-    case Of::Rho: return constant + slope * c.rho(t);
-    case Of::Hypot: return constant + slope * norm(Vec2{base, t});
-  }
-  return 0.0;
-}
 
 std::ostream& operator<<(std::ostream& os, const MatElement& e) {
   static const char* names[] = {"line", "arc", "reflex-vertex"};

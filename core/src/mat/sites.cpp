@@ -244,14 +244,6 @@ void polish(const Site* s[3], Vec2& x0, double& r0) {
 
 Site Site::line(Vec2 a, Vec2 b) { return {Kind::Line, a, perpLeft(unit(b - a)), 0.0, 1}; }
 
-double Site::dist(Vec2 x) const {
-  switch (kind) {
-    case Kind::Point: return distance(x, p);
-    case Kind::Circle: return sigma * (distance(x, p) - radius);
-    case Kind::Line: return dot(n, x - p);
-  }
-  return 0.0;
-}
 
 Site siteOf(const MatElement& e) {
   switch (e.kind) {

@@ -30,7 +30,14 @@ struct Site {
 
   bool circular() const { return kind != Kind::Line; }
   /// Point: |x - p|. Circle: sigma (|x - c| - R). Line: n·(x - p).
-  double dist(Vec2 x) const;
+  double dist(Vec2 x) const {
+    switch (kind) {
+      case Kind::Point: return distance(x, p);
+      case Kind::Circle: return sigma * (distance(x, p) - radius);
+      case Kind::Line: return dot(n, x - p);
+    }
+    return 0.0;
+  }
 };
 
 /// The supporting site of a MAT element (a line, an arc's circle, a reflex vertex's point).

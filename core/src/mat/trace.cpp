@@ -74,6 +74,9 @@ struct Tracer {
   // that could lie wholly inside the region a branch sweeps (see trace).
   std::vector<int> loop_begin;
   std::vector<Vec2> hole_point;
+  // Points of each hole farthest left, right, down and up (element start points): a hole lying wholly
+  // in the region of a piece has them all near it.
+  std::vector<std::array<Vec2, 4>> hole_extremes;
   BoxGrid hole_points;
   std::vector<int> hole_seen;  // hole_seen[h] == the number of the trace that last solved hole h
   bool hasHoles() const { return hole_point.size() > 1; }
@@ -142,7 +145,14 @@ struct Tracer {
       if (i == 0 || el[i].loop != el[i - 1].loop) {
         loop_begin.resize(el[i].loop + 1, i);
         hole_point.resize(el[i].loop + 1, el[i].start);
+        hole_extremes.resize(el[i].loop + 1, {el[i].start, el[i].start, el[i].start, el[i].start});
       }
+      auto& x = hole_extremes[el[i].loop];
+      const Vec2 p = el[i].start;
+      if (p.x < x[0].x) x[0] = p;
+      if (p.x > x[1].x) x[1] = p;
+      if (p.y < x[2].y) x[2] = p;
+      if (p.y > x[3].y) x[3] = p;
     }
     loop_begin.push_back(static_cast<int>(el.size()));
     hole_seen.assign(hole_point.size(), -1);
@@ -497,8 +507,17 @@ struct Tracer {
       reach_of_piece = std::max(b.r(b.curve, tm), 0.0) + 2 * half + near();
     }
     const double r2 = reach_of_piece * reach_of_piece;
+    const Vec2 lo{std::min(pa.x, pb.x), std::min(pa.y, pb.y)}, hi{std::max(pa.x, pb.x), std::max(pa.y, pb.y)};
     auto nearPiece = [&](int g) {
-      return straight ? squaredDistanceToSegment(g, pa, pb) <= r2 : squaredDistance(g, pm) <= r2;
+      if (!straight) return squaredDistance(g, pm) <= r2;
+      // Most walks end at an element whose box alone is too far.
+      if (el[g].kind != MatElement::Kind::Arc) {
+        const Vec2 a = el[g].start, b = el[g].end;
+        const double dx = std::max({std::min(a.x, b.x) - hi.x, lo.x - std::max(a.x, b.x), 0.0});
+        const double dy = std::max({std::min(a.y, b.y) - hi.y, lo.y - std::max(a.y, b.y), 0.0});
+        if (dx * dx + dy * dy > r2) return false;
+      }
+      return squaredDistanceToSegment(g, pa, pb) <= r2;
     };
     auto walk = [&](int g) {
       for (const bool forward : {false, true}) {
@@ -521,10 +540,15 @@ struct Tracer {
       hole_seen[h] = trace_count;
       for (int g = loop_begin[h]; g < loop_begin[h + 1]; ++g) solveOnce(g);
     };
-    auto test = [&](int h) {
-      const Vec2 p = hole_point[h];
+    auto nearPoint = [&](Vec2 p) {
       const Vec2 q = straight ? closestOnSegment(p, pa, pb) : pm;
-      if (dot(p - q, p - q) <= r2) visit(h);
+      return dot(p - q, p - q) <= r2;
+    };
+    auto test = [&](int h) {
+      const auto& x = hole_extremes[h];
+      if (nearPoint(hole_point[h]) && nearPoint(x[0]) && nearPoint(x[1]) && nearPoint(x[2]) && nearPoint(x[3])) {
+        visit(h);
+      }
       return true;
     };
     if (straight) {
