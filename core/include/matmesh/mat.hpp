@@ -178,10 +178,10 @@ struct OffsetStage {
 /// zero-length one); Branch: an MA branch or Voronoi edge, traversed from curve parameter t0 to t1
 /// unless `reversed`, with its twin in the region across it.
 struct HalfEdge {
-  enum class Kind { Element, Branch };
+  enum class Kind : unsigned char { Element, Branch };
   Kind kind = Kind::Branch;
-  int index = -1;  // MAT element or branch
   bool reversed = false;
+  int index = -1;  // MAT element or branch
   int origin = -1, target = -1;  // branch points
   int region = -1, next = -1, prev = -1, twin = -1;
   bool operator==(const HalfEdge&) const = default;

@@ -83,6 +83,7 @@ struct Tracer {
   std::vector<int> tested;  // tested[g] == the number of the trace that last solved for element g
   std::vector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
   std::vector<int> inward;  // searchPiece: the elements in a piece's end disc
+  std::vector<std::pair<double, int>> pending;  // searchPiece: those not solved yet, by squared distance
   int trace_count = 0;
   std::vector<Node> nodes;
   std::vector<Attached> attached;  // of nodes[i]
@@ -479,21 +480,30 @@ struct Tracer {
     // Where an end turns up within the piece, the piece is cut there and its (smaller) end disc
     // searched again: the walks then start from the elements about the end instead of all those an
     // overshooting disc takes in.
+    // The elements not solved yet are solved deepest in the disc first, and the piece is cut as soon
+    // as an end turns up: those of a crowded disc that stay outside the smaller one need no solving.
     for (;;) {
       inward.clear();
+      pending.clear();
       const Vec2 pe = b.curve.at(tb);
       const double radius = std::max(b.r(b.curve, tb), 0.0) + near();
       index.queryDisc(pe, radius, [&](int g) {
-        if (squaredDistance(g, pe) > radius * radius) return true;
-        solveOnce(g);
+        const double d2 = squaredDistance(g, pe);
+        if (d2 > radius * radius) return true;
+        if (tested[g] != trace_count) pending.push_back({d2, g});
         // The loops of the two elements themselves leave the region at their far ends, so they come
         // back in only through the disc, as elements of their own.
         if (g != right && g != left) inward.push_back(g);
         return true;
       });
-      const double t_end = endFound();
-      if (!((t_end - tb) * dir < 0)) break;
-      tb = t_end;
+      std::sort(pending.begin(), pending.end());
+      bool cut = false;
+      for (const auto& [d2, g] : pending) {
+        solveOnce(g);
+        if ((cut = (endFound() - tb) * dir < 0)) break;
+      }
+      if (!cut) break;
+      tb = endFound();
     }
     const Vec2 pa = b.curve.at(ta), pb = b.curve.at(tb);
     const double tm = (ta + tb) / 2;
