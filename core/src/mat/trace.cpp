@@ -77,6 +77,7 @@ struct Tracer {
   // Points of each hole farthest left, right, down and up (element start points): a hole lying wholly
   // in the region of a piece has them all near it.
   std::vector<std::array<Vec2, 4>> hole_extremes;
+  double least_hole_extent = 0.0;  // the smallest width or height any hole's points span
   BoxGrid hole_points;
   std::vector<int> hole_seen;  // hole_seen[h] == the number of the trace that last solved hole h
   bool hasHoles() const { return hole_point.size() > 1; }
@@ -158,6 +159,11 @@ struct Tracer {
     loop_begin.push_back(static_cast<int>(el.size()));
     hole_seen.assign(hole_point.size(), -1);
     if (!hasHoles()) return;
+    least_hole_extent = std::numeric_limits<double>::infinity();
+    for (size_t h = 1; h < hole_extremes.size(); ++h) {
+      const auto& x = hole_extremes[h];
+      least_hole_extent = std::min(least_hole_extent, std::max(x[1].x - x[0].x, x[3].y - x[2].y));
+    }
     Box hb;
     for (size_t h = 1; h < hole_point.size(); ++h) hb.add(hole_point[h]);
     hole_points = BoxGrid(hb, hole_point.size());
@@ -544,7 +550,8 @@ struct Tracer {
       walked[g] = trace_count;
       walk(g);
     }
-    if (!hasHoles()) return;
+    // No hole fits in a region narrower than the smallest of them.
+    if (!hasHoles() || (straight ? distance(pa, pb) : 0.0) + 2 * reach_of_piece < least_hole_extent) return;
     auto visit = [&](int h) {
       if (h == el[right].loop || h == el[left].loop || hole_seen[h] == trace_count) return;
       hole_seen[h] = trace_count;
