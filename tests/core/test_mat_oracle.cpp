@@ -233,6 +233,44 @@ TEST_CASE("mat oracle: L shape, comb and square holes agree with Boost.Polygon")
   CHECK(compareWithBoost(plate) == "");
 }
 
+// Grids of square holes, every vertex jittered by up to 1e-7 of the diagonal: beside the walls and at
+// the gaps' crossings lie nearly degenerate vertices of four or five elements, whose computed positions
+// admit different elements at each. The engine traces every one, with its invariants (before the
+// tracer folded two positions of one vertex into one and gave a vertex the elements found at it, 19
+// of these 40 failed at every tolerance). Boost's diagram is not the oracle here: it splits such a
+// vertex into vertices up to vertexSpread (4e-5 of the diagonal at these radii) apart, which the
+// tracer takes as one (see mat::vertexSpread), farther apart than the comparison's 1e-7.
+TEST_CASE("mat oracle: jittered grids of square holes are traced at every seed") {
+  const double size = 1e9, jitter = 1e-7 * size * std::sqrt(2.0);
+  int failed = 0;
+  for (unsigned seed = 0; seed < 40; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto jittered = [&](double x, double y) {
+      return Vec2{std::round(x + jitter * u(rng)), std::round(y + jitter * u(rng))};
+    };
+    IPoly plate{rect(0, 0, size, size)};
+    const int g = 10;
+    const double cell = size / g, side = cell / 2;
+    for (int i = 0; i < g; ++i) {
+      for (int j = 0; j < g; ++j) {
+        const double x = (i + 0.25) * cell, y = (j + 0.25) * cell;
+        plate.push_back({jittered(x, y), jittered(x, y + side), jittered(x + side, y + side), jittered(x + side, y)});
+      }
+    }
+    const Shape shape = toShape(plate);
+    REQUIRE(!hasErrors(validate(shape)));
+    const MedialAxis m = computeMedialAxis(shape, {.threshold_angle_deg = 180});
+    std::string problems = m.error;
+    for (const auto& p : checkMedialAxis(m)) problems += "\n" + p;
+    if (!problems.empty() && ++failed <= 3) {
+      INFO("seed " << seed);
+      CHECK(problems == "");
+    }
+  }
+  CHECK(failed == 0);
+}
+
 // Spiky random stars of 1,000 vertices (radii 0.3..1 of 1e6, integer coordinates): nearly flat reflex
 // vertices whose two normals end at nearly coincident vertices, and near-coincident vertex clusters.
 std::vector<Vec2> spikyStar(unsigned seed) {

@@ -88,6 +88,9 @@ struct Tracer {
   int trace_count = 0;
   std::vector<Node> nodes;
   std::vector<Attached> attached;  // of nodes[i]
+  // folded_into[i] >= 0: node i was found to be another computed position of that node (see fold).
+  std::vector<int> folded_into;
+  bool folded = false;
   std::vector<MaBranch> edges;
   std::vector<mat::EdgeSides> sides;  // of edges[i]
   // Nodes by position: cells of side 8 near(), so that the nodes within near() of a point lie in its
@@ -207,7 +210,7 @@ struct Tracer {
     for (long long i = i0; i <= i1; ++i) {
       for (long long j = j0; j <= j1; ++j) {
         for (int n = buckets[bucket(i, j)]; n >= 0; n = next_in_cell[n]) {
-          if (n != except && distance(nodes[n].x, x) <= near()) return n;
+          if (n != except && folded_into[n] < 0 && distance(nodes[n].x, x) <= near()) return n;
         }
       }
     }
@@ -224,6 +227,7 @@ struct Tracer {
     head = id;
     for (int e : n.elements) link(e, id);
     attached.emplace_back(n.elements.size(), 0);
+    folded_into.push_back(-1);
     nodes.push_back(std::move(n));
     return id;
   }
@@ -248,7 +252,10 @@ struct Tracer {
     for (int k = first_link[pivot]; k >= 0; k = links[k].next) {
       const int id = links[k].node;
       const Node& m = nodes[id];
-      if (id == except || m.boundary || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) continue;
+      if (id == except || m.boundary || folded_into[id] >= 0 || distance(m.x, x) > reach(r) ||
+          std::abs(m.r - r) > reach(r)) {
+        continue;
+      }
       int common = 0;
       for (int e : around) common += std::find(m.elements.begin(), m.elements.end(), e) != m.elements.end();
       if (common >= 3 && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
@@ -285,6 +292,61 @@ struct Tracer {
       if (!now[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
     }
     return true;
+  }
+
+  // Whether interior nodes a and b are two computed positions of one vertex: within reach of each
+  // other and sharing three elements.
+  bool oneVertex(int a, int b) const {
+    const Node &m = nodes[a], &n = nodes[b];
+    if (m.boundary || n.boundary) return false;
+    const double spread = reach(std::max(m.r, n.r));
+    if (distance(m.x, n.x) > spread || std::abs(m.r - n.r) > spread) return false;
+    int common = 0;
+    for (int e : m.elements) common += std::find(n.elements.begin(), n.elements.end(), e) != n.elements.end();
+    return common >= 3;
+  }
+
+  // Folds node `from` into node `to`, two computed positions of one vertex whose element sets differ
+  // by what the tolerance admits at each (a nearly degenerate vertex of four elements, say, one
+  // position admitting the fourth and the other not): the branch between them, along which the
+  // tracing went from one to the other, has no length. `to` gets the elements of both and the branches
+  // already traced at `from`; `from`'s remaining pairs are then diagonals of the vertex, with no
+  // branch. False where the branches of the two do not fit together.
+  bool fold(int from, int to) {
+    if (!merge(to, nodes[from].elements)) return false;
+    const NodeElements& order = nodes[from].elements;
+    const int k = static_cast<int>(order.size());
+    for (int s = 0; s < k; ++s) {
+      if (!attached[from][s]) continue;
+      const int slot = slotOf(nodes[to].elements, order[s], order[(s + 1) % k]);
+      if (slot < 0 || attached[to][slot]) return false;
+      attached[to][slot] = 1;
+    }
+    folded_into[from] = to;
+    folded = true;
+    return true;
+  }
+
+  // Removes the folded nodes, their branches' ends going to the nodes they were folded into.
+  void compact() {
+    if (!folded) return;
+    std::vector<int> index(nodes.size(), -1);
+    int kept = 0;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      if (folded_into[i] >= 0) continue;
+      index[i] = kept;
+      if (static_cast<int>(i) != kept) nodes[kept] = std::move(nodes[i]);
+      ++kept;
+    }
+    nodes.resize(kept);
+    auto resolve = [&](int i) {
+      while (folded_into[i] >= 0) i = folded_into[i];
+      return index[i];
+    };
+    for (MaBranch& b : edges) {
+      b.start = resolve(b.start);
+      b.end = resolve(b.end);
+    }
   }
 
   // Elements at distance r from x, counter-clockwise by the direction of their nearest points; elements
@@ -731,16 +793,33 @@ struct Tracer {
     // `itself`: the point is equidistant from g's own line or circle, which counts only where its
     // foot lies on the element (elsewhere the element's nearest point is an end point, found by the
     // end point's own solutions when it is not a reflex vertex element).
+    // Elements not at the start node that are as near as its own at the start: they belong to it.
+    NodeElements joins;
     auto consider = [&](Vec2 x, double r, int g, bool itself) {
       if (!(r >= -slack)) return;
-      const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
-      if (!(s > 0) || s > s_max || distance(x, x0) <= near() || s >= best) return;
-      // Another computed position of the start vertex itself (see reach).
       const auto& at_start = nodes[from].elements;
       const bool own = std::find(at_start.begin(), at_start.end(), g) != at_start.end();
+      auto equidistant = [&] {
+        return equidistantFrom(right, x, r, slack) && equidistantFrom(left, x, r, slack) &&
+               (g < 0 || (itself ? atDistance(g, x, r, near(), near()) : equidistantFrom(g, x, r, slack)));
+      };
+      if (distance(x, x0) <= near()) {
+        // The start vertex itself, found again; with an element it lacks, that element is at it too
+        // (its distance there differing from the others' by more than aroundPoint admits, less than
+        // near()): the vertex gets it before any branch leaves it between the wrong elements. As
+        // itself only, its foot on it as strictly as aroundPoint takes it (an element whose nearest
+        // point is a vertex of the node's is not at the node).
+        if (g >= 0 && !own && !n.boundary && equidistant() && atDistance(g, x0, n.r, near(), extra()) &&
+            onLocus(g, x0, {right, left}) && std::find(joins.begin(), joins.end(), g) == joins.end()) {
+          joins.push_back(g);
+        }
+        return;
+      }
+      const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
+      if (!(s > 0) || s > s_max || s >= best) return;
+      // Another computed position of the start vertex itself (see reach).
       if (own && distance(x, x0) <= reach(nodes[from].r)) return;
-      if (!equidistantFrom(right, x, r, slack) || !equidistantFrom(left, x, r, slack)) return;
-      if (g >= 0 && !(itself ? atDistance(g, x, r, near(), near()) : equidistantFrom(g, x, r, slack))) return;
+      if (!equidistant()) return;
       best = s;
       bx = x;
       br = r;
@@ -932,6 +1011,13 @@ struct Tracer {
         break;
       }
     }
+    if (!joins.empty()) {
+      // The start gets the elements found at it; where one lies between `right` and `left`, the two
+      // are no longer neighbours there and this branch does not exist (the new pairs are jobs).
+      if (!merge(from, joins)) return fail("branch points of elements that do not fit together", x0);
+      slot = slotOf(nodes[from].elements, right, left);
+      if (slot < 0) return;
+    }
     if (!std::isfinite(best)) {
       const std::string pair = std::to_string(right) + " and " + std::to_string(left);
       return fail("branch of elements " + pair + " has no end", x0);
@@ -953,9 +1039,14 @@ struct Tracer {
       to = addNode(std::move(m));
       const auto& order = nodes[to].elements;
       for (size_t s = 0; s < order.size(); ++s) jobs.push_back({to, order[s], order[(s + 1) % order.size()]});
-    } else if (!nodes[to].boundary && slotOf(nodes[to].elements, left, right) < 0) {
-      // The arriving pair is not adjacent at the node found: the elements at the two computed
-      // positions of the vertex differ by what the tolerance admits; the vertex has all of them.
+    } else if (!nodes[to].boundary &&
+               (slotOf(nodes[to].elements, left, right) < 0 ||
+                (bg >= 0 && std::find(nodes[to].elements.begin(), nodes[to].elements.end(), bg) ==
+                                nodes[to].elements.end()))) {
+      // The arriving pair is not adjacent at the node found, or the element ending the branch is not
+      // at it: the elements at the two computed positions of the vertex differ by what the tolerance
+      // admits; the vertex has all of them (taken in while it still has branches to trace: an element
+      // found only after all its branches are would split one of them).
       if (around.empty()) around = aroundPoint(bx, br, left, right, bg);
       if (!merge(to, around)) return fail("branch points of elements that do not fit together", bx);
     }
@@ -964,6 +1055,10 @@ struct Tracer {
     // Arriving, the edge is the one from `left` to `right` counter-clockwise around the end node.
     Node& m = nodes[to];
     const int found = slotOf(m.elements, left, right);
+    if (found < 0 && oneVertex(from, to)) {
+      if (!fold(from, to)) return fail("branch points of elements that do not fit together", bx);
+      return;
+    }
     if (found < 0 || attached[to][found]) {
       std::ostringstream os;
       os << "branch of elements " << right << " and " << left << " arrives at a branch point that "
@@ -1028,6 +1123,7 @@ struct Tracer {
     while (!jobs.empty() && error.empty()) {
       const Job j = jobs.front();
       jobs.pop_front();
+      if (folded_into[j.node] >= 0) continue;
       const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
       if (slot >= 0 && !attached[j.node][slot]) trace(j.node, slot);
     }
@@ -1043,6 +1139,7 @@ MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol,
     // The tracer's index and bookkeeping are freed before the MedialAxis is built (peak memory).
     Tracer tracer(elements, diag, tol);
     tracer.run();
+    tracer.compact();
     if (!tracer.error.empty()) {
       MedialAxis bad;
       bad.error = tracer.error;
