@@ -539,8 +539,9 @@ struct Tracer {
   // Solves the elements that may end the branch on bisector b from ta to tb (see trace): those reaching
   // into the disc at tb, the elements following them along their loops while near the piece, and every
   // element of each hole (other than the loops of `right` and `left`, which never lie between them)
-  // with its point near the piece. Near: within the capsule of the largest radius about a straight
-  // piece, or the disc about a curved piece's midpoint wide enough to hold all its discs.
+  // with its point and its extreme points all near the piece (it lies wholly in the piece's region).
+  // Near: within the capsule of the largest radius about a straight piece, or the disc about a curved
+  // piece's midpoint wide enough to hold all its discs.
   template <class Solve, class End> void searchPiece(const mat::Bisector& b, double ta, double tb, int dir, int right,
                                                      int left, Solve& solveOnce, End& endFound) {
     const bool straight = b.curve.kind == MaCurve::Kind::Line;
@@ -798,27 +799,29 @@ struct Tracer {
     auto consider = [&](Vec2 x, double r, int g, bool itself) {
       if (!(r >= -slack)) return;
       const auto& at_start = nodes[from].elements;
-      const bool own = std::find(at_start.begin(), at_start.end(), g) != at_start.end();
+      auto own = [&] { return std::find(at_start.begin(), at_start.end(), g) != at_start.end(); };
       auto equidistant = [&] {
         return equidistantFrom(right, x, r, slack) && equidistantFrom(left, x, r, slack) &&
                (g < 0 || (itself ? atDistance(g, x, r, near(), near()) : equidistantFrom(g, x, r, slack)));
       };
-      if (distance(x, x0) <= near()) {
+      const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
+      // On a line the parameter is the arc length: only a step this short can be at the start.
+      const bool near_start = (e.bis.curve.kind != MaCurve::Kind::Line || s <= near()) && distance(x, x0) <= near();
+      if (near_start) {
         // The start vertex itself, found again; with an element it lacks, that element is at it too
         // (its distance there differing from the others' by more than aroundPoint admits, less than
         // near()): the vertex gets it before any branch leaves it between the wrong elements. As
         // itself only, its foot on it as strictly as aroundPoint takes it (an element whose nearest
         // point is a vertex of the node's is not at the node).
-        if (g >= 0 && !own && !n.boundary && equidistant() && atDistance(g, x0, n.r, near(), extra()) &&
-            onLocus(g, x0, {right, left}) && std::find(joins.begin(), joins.end(), g) == joins.end()) {
+        if (g >= 0 && !n.boundary && !own() && atDistance(g, x0, n.r, near(), extra()) &&
+            onLocus(g, x0, {right, left}) && equidistant() && std::find(joins.begin(), joins.end(), g) == joins.end()) {
           joins.push_back(g);
         }
         return;
       }
-      const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
       if (!(s > 0) || s > s_max || s >= best) return;
       // Another computed position of the start vertex itself (see reach).
-      if (own && distance(x, x0) <= reach(nodes[from].r)) return;
+      if (distance(x, x0) <= reach(nodes[from].r) && own()) return;
       if (!equidistant()) return;
       best = s;
       bx = x;
@@ -895,11 +898,11 @@ struct Tracer {
     // the last piece overshoots the end by less (its disc takes in fewer elements) than with doubling
     // (measured: 14 % fewer instructions on a plate of 10⁴ segments, 9 % on a star).
     double grow = min_length / 2;
-    // Every element not solved yet is at least `gap` from x0 (the nearest one in the grid cells about
-    // x0, or how far those cells reach): a disc at arc length l along the branch has its centre within
-    // l of x0 and a radius of at most r0 + l (r is 1-Lipschitz), so none of them reaches into the discs
-    // of the first (gap - r0) / 2, which need no search. A branch from a reflex vertex starts with no
-    // end known and would otherwise grow several pieces across the empty space before it.
+    // Every element not solved yet is at least a gap g from x0 (the nearest box of one in the grid
+    // cells about x0, or how far those cells reach): a disc at arc length l along the branch has its
+    // centre within l of x0 and a radius of at most r0 + l (r is 1-Lipschitz), so none of them reaches
+    // into the discs of the first (g - r0) / 2, which need no search. A branch with no end known yet
+    // (a reflex vertex's normal) would otherwise grow several pieces across that empty start.
     double clear = 0.0;
     if (!std::isfinite(best)) {
       // Where long elements crowd the cells (a star's spikes), the look-up would cost more than the
