@@ -1042,14 +1042,9 @@ struct Tracer {
       to = addNode(std::move(m));
       const auto& order = nodes[to].elements;
       for (size_t s = 0; s < order.size(); ++s) jobs.push_back({to, order[s], order[(s + 1) % order.size()]});
-    } else if (!nodes[to].boundary &&
-               (slotOf(nodes[to].elements, left, right) < 0 ||
-                (bg >= 0 && std::find(nodes[to].elements.begin(), nodes[to].elements.end(), bg) ==
-                                nodes[to].elements.end()))) {
-      // The arriving pair is not adjacent at the node found, or the element ending the branch is not
-      // at it: the elements at the two computed positions of the vertex differ by what the tolerance
-      // admits; the vertex has all of them (taken in while it still has branches to trace: an element
-      // found only after all its branches are would split one of them).
+    } else if (!nodes[to].boundary && slotOf(nodes[to].elements, left, right) < 0) {
+      // The arriving pair is not adjacent at the node found: the elements at the two computed
+      // positions of the vertex differ by what the tolerance admits; the vertex has all of them.
       if (around.empty()) around = aroundPoint(bx, br, left, right, bg);
       if (!merge(to, around)) return fail("branch points of elements that do not fit together", bx);
     }
