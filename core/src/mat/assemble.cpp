@@ -47,7 +47,8 @@ bool amidFeet(const std::vector<MatElement>& el, const DiagramNode& n, double to
 }
 
 // The parameter of an interior local minimum of r on (t0, t1), if the branch has one.
-bool interiorMinimum(const Bisector& b, double t0, double t1, double tol, double& tmin) {
+bool interiorMinimum(const MaBranch& b, double tol, double& tmin) {
+  const double t0 = b.t0, t1 = b.t1;
   const double lo = std::min(t0, t1), hi = std::max(t0, t1);
   auto isMinimum = [&](double t) {
     if (!(t > lo && t < hi)) return false;
@@ -120,7 +121,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   for (size_t i = 0; i < d.edges.size(); ++i) {
     const MaBranch& e = d.edges[i];
     double tm = 0;
-    if (!interiorMinimum(Bisector{e.curve, e.r, true}, e.t0, e.t1, tol, tm)) continue;
+    if (!interiorMinimum(e, tol, tm)) continue;
     BranchPoint p;
     p.kind = BranchPoint::Kind::Initial;
     p.position = e.curve.at(tm);

@@ -240,6 +240,14 @@ struct Tracer {
     return -1;
   }
 
+  // Whether element lists a and b have three elements in common (two computed positions of one
+  // vertex have at least the three it was computed from).
+  static bool shareThree(const NodeElements& a, const NodeElements& b) {
+    int common = 0;
+    for (int e : a) common += std::find(b.begin(), b.end(), e) != b.end();
+    return common >= 3;
+  }
+
   // An interior node within reach(r) of x at radius r sharing at least three of the elements `around`:
   // the same vertex computed from another triple.
   int sameVertex(Vec2 x, double r, const NodeElements& around, int except) const {
@@ -256,9 +264,7 @@ struct Tracer {
           std::abs(m.r - r) > reach(r)) {
         continue;
       }
-      int common = 0;
-      for (int e : around) common += std::find(m.elements.begin(), m.elements.end(), e) != m.elements.end();
-      if (common >= 3 && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
+      if (shareThree(around, m.elements) && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
     }
     return best;
   }
@@ -300,10 +306,7 @@ struct Tracer {
     const Node &m = nodes[a], &n = nodes[b];
     if (m.boundary || n.boundary) return false;
     const double spread = reach(std::max(m.r, n.r));
-    if (distance(m.x, n.x) > spread || std::abs(m.r - n.r) > spread) return false;
-    int common = 0;
-    for (int e : m.elements) common += std::find(n.elements.begin(), n.elements.end(), e) != n.elements.end();
-    return common >= 3;
+    return distance(m.x, n.x) <= spread && std::abs(m.r - n.r) <= spread && shareThree(m.elements, n.elements);
   }
 
   // Folds node `from` into node `to`, two computed positions of one vertex whose element sets differ
@@ -356,7 +359,7 @@ struct Tracer {
     double angle;
     Vec2 q;
   };
-  mutable std::vector<Foot> feet_;  // aroundPoint's, reused (an allocation per branch point otherwise)
+  mutable std::vector<Foot> around_feet;  // aroundPoint's, reused (an allocation per branch point otherwise)
   // Element e is at distance r from x as itself: its nearest point at distance r, and for a line or arc
   // the foot of the perpendicular on its supporting curve at that point (up to near()). A segment whose
   // nearest point is its end point counts only on its normal there: off the normal, the nearer element
@@ -410,7 +413,7 @@ struct Tracer {
   }
 
   NodeElements aroundPoint(Vec2 x, double r, int a, int b, int c) const {
-    std::vector<Foot>& feet = feet_;
+    std::vector<Foot>& feet = around_feet;
     feet.clear();
     index.queryDisc(x, r + near(), [&](int e) {
       if (e == a || e == b || e == c || (atDistance(e, x, r, extra(), extra()) && onLocus(e, x, {a, b, c}))) {
