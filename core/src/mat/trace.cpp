@@ -924,6 +924,11 @@ struct Tracer {
       });
       const double r0 = std::max(nodes[from].r, e.bis.r(e.bis.curve, t0));
       clear = (std::min(reach, std::sqrt(d2)) - r0) / 2 - near();
+      // Where the cells about the start are sparse and the nearest other element well beyond the
+      // start's radius, the end is likely as far as that radius: the growth starts there (measured:
+      // 10 % fewer instructions on the 10⁴ square plate, 4 % at 10⁵; the stars, whose elements crowd
+      // about such starts, unchanged).
+      if (reach > 0) grow = std::max(grow, std::min(r0, 4 * clear));
     }
     // The radius never falls below its start, where an ill-conditioned conic (two nearly tangent
     // circles of large radii) can put it a little below 0 at a boundary vertex.
