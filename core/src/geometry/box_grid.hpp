@@ -120,16 +120,10 @@ class BoxGrid {
     const long cx = cellX(p.x), cy = cellY(p.y);
     const long x0 = std::max(cx - k, 0L), x1 = std::min(cx + k, nx_ - 1);
     const long y0 = std::max(cy - k, 0L), y1 = std::min(cy + k, ny_ - 1);
-    ++stamp_;
-    if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
-    for (long y = y0; y <= y1; ++y) {
-      for (uint32_t i = offsets_[y * nx_ + x0]; i < offsets_[y * nx_ + x1 + 1]; ++i) {
-        const uint32_t id = ids_[i];
-        if (seen_[id] == stamp_) continue;
-        seen_[id] = stamp_;
-        if (!f(id, boxes_[id])) return 0.0;
-      }
-    }
+    const bool all = visitRows(
+        y0, y1, [&](long, long& ca, long& cb) { return ca = x0, cb = x1, true; },
+        [&](uint32_t id) { return f(static_cast<int>(id), boxes_[id]); });
+    if (!all) return 0.0;
     // The block's sides inside the grid; a cell's side is taken a little inward, as the cell of a
     // coordinate is computed by a rounded product.
     const double w = bounds_.size().x / nx_, h = bounds_.size().y / ny_;
@@ -156,24 +150,34 @@ class BoxGrid {
   long cellY(double v) const {
     return std::clamp<long>(static_cast<long>((v - bounds_.min.y) * inv_y_), 0, ny_ - 1);
   }
-  // The queries: f(id) once for each item registered in the cells ca..cb of each row y of `box`'s cells
-  // that span(y, x0, x1, ca, cb) gives (false: none), its stored box meeting `box`; until f is false.
+  // The box queries: f(id) once for each item registered in the cells ca..cb of each row y of `box`'s
+  // cells that span(y, x0, x1, ca, cb) gives (false: none), its stored box meeting `box`; until f is
+  // false.
   template <class Span, class F> void queryRows(const Box& box, Span&& span, F& f) const {
     long x0, y0, x1, y1;
     range(box, x0, y0, x1, y1);
+    visitRows(
+        y0, y1, [&](long y, long& ca, long& cb) { return span(y, x0, x1, ca, cb); },
+        [&](uint32_t id) { return !boxes_[id].overlaps(box) || f(static_cast<int>(id)); });
+  }
+
+  // visit(id) once for each item registered in the cells ca..cb that cells(y, ca, cb) gives for each
+  // row y0..y1 (false: none); false as soon as visit is.
+  template <class Cells, class Visit> bool visitRows(long y0, long y1, Cells&& cells, Visit&& visit) const {
     ++stamp_;
     if (seen_.size() < boxes_.size()) seen_.resize(boxes_.size(), 0);
     for (long y = y0; y <= y1; ++y) {
       long ca, cb;
-      if (!span(y, x0, x1, ca, cb)) continue;
+      if (!cells(y, ca, cb)) continue;
       // A row's cells lie one after another in ids_.
       for (uint32_t k = offsets_[y * nx_ + ca]; k < offsets_[y * nx_ + cb + 1]; ++k) {
         const uint32_t id = ids_[k];
         if (seen_[id] == stamp_) continue;
         seen_[id] = stamp_;
-        if (boxes_[id].overlaps(box) && !f(id)) return;
+        if (!visit(id)) return false;
       }
     }
+    return true;
   }
 
   void registerRow(int id, long y, long ca, long cb) {

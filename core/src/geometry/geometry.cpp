@@ -48,7 +48,6 @@ int orient(Vec2 a, Vec2 b, Vec2 c) {
   return m == 0 ? 0 : (h[m - 1] > 0 ? 1 : -1);
 }
 
-
 double normalizeAngle(double a) {
   a = std::fmod(a, 2 * kPi);
   if (a < 0) a += 2 * kPi;

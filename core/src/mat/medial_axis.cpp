@@ -16,7 +16,6 @@ namespace {
 // Unit tangent of a line or arc at its start (at_end false) or end, in the element's direction.
 Vec2 tangent(const Element& e, bool at_end) { return tangentAt(e, at_end ? 1.0 : 0.0); }
 
-
 }  // namespace
 
 namespace mat {
@@ -145,7 +144,6 @@ double MaCurve::rho(double t) const {
   return num / (den0 + den1 * std::cos(t - axis));
 }
 
-
 double MaCurve::param(Vec2 p) const {
   if (kind == Kind::Line) return dot(p - origin, direction);
   return std::atan2(p.y - origin.y, p.x - origin.x);
@@ -155,7 +153,6 @@ double MaCurve::eccentricity() const {
   if (kind == Kind::Line) return std::numeric_limits<double>::infinity();
   return std::abs(den1 / den0);
 }
-
 
 std::ostream& operator<<(std::ostream& os, const MatElement& e) {
   static const char* names[] = {"line", "arc", "reflex-vertex"};

@@ -244,7 +244,6 @@ void polish(const Site* s[3], Vec2& x0, double& r0) {
 
 Site Site::line(Vec2 a, Vec2 b) { return {Kind::Line, a, perpLeft(unit(b - a)), 0.0, 1}; }
 
-
 Site siteOf(const MatElement& e) {
   switch (e.kind) {
     case MatElement::Kind::Line: return Site::line(e.start, e.end);

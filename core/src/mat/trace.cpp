@@ -46,14 +46,6 @@ using Node = mat::DiagramNode;
 // attached[i]: the edge from a node's elements[i] to elements[i + 1] is known.
 using Attached = boost::container::small_vector<char, 4>;
 
-// A branch being traced from node `from` to `to`, between elements `left` and `right`.
-struct Edge {
-  int from = -1, to = -1;
-  int left = -1, right = -1;
-  mat::Bisector bis;
-  double t_from = 0.0, t_to = 0.0;
-};
-
 Box elementBox(const MatElement& e) {
   Box b;
   if (e.kind == MatElement::Kind::Arc) {
@@ -90,7 +82,6 @@ struct Tracer {
   std::vector<Attached> attached;  // of nodes[i]
   // folded_into[i] >= 0: node i was found to be another computed position of that node (see fold).
   std::vector<int> folded_into;
-  bool folded = false;
   std::vector<MaBranch> edges;
   std::vector<mat::EdgeSides> sides;  // of edges[i]
   // Nodes by position: cells of side 8 near(), so that the nodes within near() of a point lie in its
@@ -326,13 +317,12 @@ struct Tracer {
       attached[to][slot] = 1;
     }
     folded_into[from] = to;
-    folded = true;
     return true;
   }
 
   // Removes the folded nodes, their branches' ends going to the nodes they were folded into.
   void compact() {
-    if (!folded) return;
+    if (std::none_of(folded_into.begin(), folded_into.end(), [](int f) { return f >= 0; })) return;
     std::vector<int> index(nodes.size(), -1);
     int kept = 0;
     for (size_t i = 0; i < nodes.size(); ++i) {
@@ -746,36 +736,33 @@ struct Tracer {
     return std::abs(distanceTo(el[e], x) - r) <= slack;
   }
 
-  // Follows S(a, b) from node `from` in direction dir; returns the end node id, or -1 with `error` set.
+  // Traces the branch of node `from`'s pair at `slot` (its elements `right` and `left`) to its end
+  // node; on failure sets `error`.
   void trace(int from, int slot) {
     Node& n = nodes[from];
     const int k = static_cast<int>(n.elements.size());
     const int right = n.elements[slot], left = n.elements[(slot + 1) % k];
     const Vec2 x0 = n.x;
-    Edge e;
-    e.from = from;
-    e.left = left;
-    e.right = right;
     Vec2 joint;
     bool flat = mat::flatJoint(el, right, left, x0, &joint);
     if (!flat && n.boundary && nearlyFlat(right, left)) {
       flat = true;
       joint = x0;
     }
-    e.bis = branchBisector(right, left, flat ? &joint : nullptr, n.boundary ? &x0 : nullptr);
-    if (!e.bis.ok) {
+    const mat::Bisector bis = branchBisector(right, left, flat ? &joint : nullptr, n.boundary ? &x0 : nullptr);
+    if (!bis.ok) {
       return fail("no bisector of elements " + std::to_string(right) + " and " + std::to_string(left), x0);
     }
-    const double t0 = e.bis.curve.param(x0);
+    const double t0 = bis.curve.param(x0);
     // Leave x0 into the angular sector from the right element's nearest point to the left one's.
     int dir = 1;
     {
       const Vec2 qa = closestPoint(el[right], x0), qb = closestPoint(el[left], x0);
-      const Vec2 d = tangentAt(e.bis, t0);
+      const Vec2 d = tangentAt(bis, t0);
       if (n.boundary) {
         // From a boundary vertex into the material: the radius grows.
-        const double dt = e.bis.curve.kind == MaCurve::Kind::Line ? 1e-6 * diag : 1e-6;
-        dir = e.bis.r(e.bis.curve, t0 + dt) > e.bis.r(e.bis.curve, t0 - dt) ? 1 : -1;
+        const double dt = bis.curve.kind == MaCurve::Kind::Line ? 1e-6 * diag : 1e-6;
+        dir = bis.r(bis.curve, t0 + dt) > bis.r(bis.curve, t0 - dt) ? 1 : -1;
       } else if (distance(qa, qb) <= near()) {
         // Two elements sharing their nearest point (a vertex): the branch runs down to it.
         dir = dot(d, qa - x0) >= 0 ? 1 : -1;
@@ -789,7 +776,7 @@ struct Tracer {
       }
     }
     const double slack = near();
-    const double s_max = maxStep(e.bis, t0, dir);
+    const double s_max = maxStep(bis, t0, dir);
     double best = std::numeric_limits<double>::infinity();
     Vec2 bx;
     double br = 0;
@@ -807,9 +794,9 @@ struct Tracer {
         return equidistantFrom(right, x, r, slack) && equidistantFrom(left, x, r, slack) &&
                (g < 0 || (itself ? atDistance(g, x, r, near(), near()) : equidistantFrom(g, x, r, slack)));
       };
-      const double s = step(e.bis, t0, e.bis.curve.param(x), dir);
+      const double s = step(bis, t0, bis.curve.param(x), dir);
       // On a line the parameter is the arc length: only a step this short can be at the start.
-      const bool near_start = (e.bis.curve.kind != MaCurve::Kind::Line || s <= near()) && distance(x, x0) <= near();
+      const bool near_start = (bis.curve.kind != MaCurve::Kind::Line || s <= near()) && distance(x, x0) <= near();
       if (near_start) {
         // The start vertex itself, found again; with an element it lacks, that element is at it too
         // (its distance there differing from the others' by more than aroundPoint admits, less than
@@ -860,7 +847,7 @@ struct Tracer {
     // The branch may run down to the boundary vertex where its two elements meet (r = 0 there).
     for (Vec2 w : {el[left].start, el[left].end}) {
       if ((w == el[right].start || w == el[right].end) &&
-          distance(e.bis.curve.at(e.bis.curve.param(w)), w) <= slack) {
+          distance(bis.curve.at(bis.curve.param(w)), w) <= slack) {
         consider(w, 0.0, -1, false);
       }
     }
@@ -869,7 +856,7 @@ struct Tracer {
     for (int v : {left, right}) {
       const MatElement& a = el[v];
       if (a.kind == MatElement::Kind::Arc && a.ccw &&
-          distance(e.bis.curve.at(e.bis.curve.param(a.center)), a.center) <= slack) {
+          distance(bis.curve.at(bis.curve.param(a.center)), a.center) <= slack) {
         consider(a.center, a.radius, -1, false);
       }
     }
@@ -922,7 +909,7 @@ struct Tracer {
         }
         return ++looked < 32;
       });
-      const double r0 = std::max(nodes[from].r, e.bis.r(e.bis.curve, t0));
+      const double r0 = std::max(nodes[from].r, bis.r(bis.curve, t0));
       clear = (std::min(reach, std::sqrt(d2)) - r0) / 2 - near();
       // Where the cells about the start are sparse and the nearest other element well beyond the
       // start's radius, the end is likely as far as that radius: the growth starts there (measured:
@@ -932,15 +919,15 @@ struct Tracer {
     }
     // The radius never falls below its start, where an ill-conditioned conic (two nearly tangent
     // circles of large radii) can put it a little below 0 at a boundary vertex.
-    const double r_floor = std::min(-near(), e.bis.r(e.bis.curve, t0) - near());
+    const double r_floor = std::min(-near(), bis.r(bis.curve, t0) - near());
     auto valid = [&](double ta, double tb) {
-      const auto [lo, hi] = radiusRange(e.bis, ta, tb);
+      const auto [lo, hi] = radiusRange(bis, ta, tb);
       return lo >= r_floor && hi <= diag;
     };
     // Whether the feet of both elements at the point of parameter t lie on them (at a flat joint the
     // discs all touch at the joint: there is nothing to leave).
     auto feetOn = [&](double t) {
-      const Vec2 x = e.bis.curve.at(t);
+      const Vec2 x = bis.curve.at(t);
       auto on = [&](int v) { return footAt(v, x, closestPoint(el[v], x), near()); };
       return flat || (on(right) && on(left));
     };
@@ -951,7 +938,7 @@ struct Tracer {
       if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
                                           std::to_string(left) + " does not advance", x0);
       const double ta = t0 + dir * done;
-      const double r_at = e.bis.r(e.bis.curve, ta);
+      const double r_at = bis.r(bis.curve, ta);
       // No empty disc about a point of the shape is wider than its diagonal, and r < 0 is off the
       // material side: the rest of the curve (towards a parabola's or hyperbola's asymptote) is out.
       if (!(r_at <= diag && r_at >= r_floor)) {
@@ -962,7 +949,7 @@ struct Tracer {
       }
       double ds = std::min(s_max, best) - done;
       const bool jump = std::isfinite(best) &&
-                        e.bis.r(e.bis.curve, t0 + dir * best) <= 2 * std::max(r_at, min_length) &&
+                        bis.r(bis.curve, t0 + dir * best) <= 2 * std::max(r_at, min_length) &&
                         valid(ta, t0 + dir * best);
       // The first piece spans the empty start; the growth starts after it, as the end is often just
       // beyond (a reflex vertex's normal across a gap as wide as the gap to its nearest element).
@@ -970,9 +957,9 @@ struct Tracer {
       if (!jump) {
         // About `length` long (conic parameters are angles), and on the valid part of the curve.
         const double length = empty ? clear : grow;
-        if (e.bis.curve.kind != MaCurve::Kind::Line) {
-          ds = std::min(ds, length / std::max(e.bis.curve.rho(ta), 1e-300));
-          while (ds > 1e-300 && lengthBound(e.bis.curve, ta, ta + dir * ds) > length) ds /= 2;
+        if (bis.curve.kind != MaCurve::Kind::Line) {
+          ds = std::min(ds, length / std::max(bis.curve.rho(ta), 1e-300));
+          while (ds > 1e-300 && lengthBound(bis.curve, ta, ta + dir * ds) > length) ds /= 2;
         } else {
           ds = std::min(ds, length);
         }
@@ -983,7 +970,7 @@ struct Tracer {
       // about one element's centre, and the other element is a line or a circle about the other
       // focus), but may leave an arc and come round onto it again: conic pieces beside an arc are kept
       // to an eighth of a turn and their feet looked at in four places.
-      const bool round = e.bis.curve.kind != MaCurve::Kind::Line &&
+      const bool round = bis.curve.kind != MaCurve::Kind::Line &&
                          (el[right].kind == MatElement::Kind::Arc || el[left].kind == MatElement::Kind::Arc);
       if (round) ds = std::min(ds, kPi / 8);
       const int looks = round ? 4 : 1;
@@ -1005,14 +992,14 @@ struct Tracer {
       }
       const double tb = ta + dir * ds;
       auto endFound = [&] { return std::isfinite(best) ? t0 + dir * best : tb; };
-      if (!empty) searchPiece(e.bis, ta, tb, dir, right, left, solveOnce, endFound);
+      if (!empty) searchPiece(bis, ta, tb, dir, right, left, solveOnce, endFound);
       done += ds;
       if (leaves && done < best) {
         // Where a foot reaches the end of its element, the element continuing from there is as near:
         // the branch ends there at the latest, found here when the solutions there fall outside the
         // tolerances of `consider`.
-        const Vec2 x = e.bis.curve.at(tb);
-        const double r = e.bis.r(e.bis.curve, tb);
+        const Vec2 x = bis.curve.at(tb);
+        const double r = bis.r(bis.curve, tb);
         if (r >= -slack) {
           best = done;
           bx = x;
@@ -1033,7 +1020,6 @@ struct Tracer {
       const std::string pair = std::to_string(right) + " and " + std::to_string(left);
       return fail("branch of elements " + pair + " has no end", x0);
     }
-    e.t_from = t0;
     // A branch never ends where it starts (the start is found again at another computed position of
     // the vertex only when the tolerance merges distinct vertices).
     int to = findNode(bx, from);
@@ -1056,8 +1042,7 @@ struct Tracer {
       if (around.empty()) around = aroundPoint(bx, br, left, right, bg);
       if (!merge(to, around)) return fail("branch points of elements that do not fit together", bx);
     }
-    e.to = to;
-    e.t_to = e.bis.curve.param(nodes[to].x);
+    double t_to = bis.curve.param(nodes[to].x);
     // Arriving, the edge is the one from `left` to `right` counter-clockwise around the end node.
     Node& m = nodes[to];
     const int found = slotOf(m.elements, left, right);
@@ -1075,19 +1060,19 @@ struct Tracer {
     }
     attached[to][found] = 1;
     attached[from][slot] = 1;
-    if (e.bis.curve.kind != MaCurve::Kind::Line) {
+    if (bis.curve.kind != MaCurve::Kind::Line) {
       // Conic parameters are angles: keep t_to on the travelled side of t_from.
-      e.t_to = e.t_from + dir * best;
+      t_to = t0 + dir * best;
     }
     MaBranch b;
     b.element_a = std::min(left, right);
     b.element_b = std::max(left, right);
     b.start = from;
     b.end = to;
-    b.curve = e.bis.curve;
-    b.t0 = e.t_from;
-    b.t1 = e.t_to;
-    b.r = e.bis.r;
+    b.curve = bis.curve;
+    b.t0 = t0;
+    b.t1 = t_to;
+    b.r = bis.r;
     edges.push_back(b);
     sides.push_back({left, right});
   }
