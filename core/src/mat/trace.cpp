@@ -231,6 +231,17 @@ struct Tracer {
     return -1;
   }
 
+  // Node `id`'s elements and those of `more` not among them, counter-clockwise around it.
+  NodeElements orderWith(int id, const NodeElements& more) const {
+    const Node& n = nodes[id];
+    std::vector<Foot> feet;
+    for (int e : n.elements) feet.push_back(footOf(e, n.x));
+    for (int e : more) {
+      if (std::find(n.elements.begin(), n.elements.end(), e) == n.elements.end()) feet.push_back(footOf(e, n.x));
+    }
+    return orderFeet(feet);
+  }
+
   // Whether element lists a and b have three elements in common (two computed positions of one
   // vertex have at least the three it was computed from).
   static bool shareThree(const NodeElements& a, const NodeElements& b) {
@@ -265,16 +276,10 @@ struct Tracer {
   // pair is no longer adjacent (the node's branches are inconsistent).
   bool merge(int id, const NodeElements& more) {
     Node& n = nodes[id];
-    NodeElements all = n.elements;
     for (int e : more) {
-      if (std::find(all.begin(), all.end(), e) == all.end()) {
-        all.push_back(e);
-        link(e, id);
-      }
+      if (std::find(n.elements.begin(), n.elements.end(), e) == n.elements.end()) link(e, id);
     }
-    std::vector<Foot> feet;
-    for (int e : all) feet.push_back(footOf(e, n.x));
-    const NodeElements order = orderFeet(feet);
+    const NodeElements order = orderWith(id, more);
     Attached now(order.size(), 0);
     const int k = static_cast<int>(n.elements.size());
     for (int s = 0; s < k; ++s) {
@@ -1009,12 +1014,13 @@ struct Tracer {
         break;
       }
     }
-    if (!joins.empty()) {
-      // The start gets the elements found at it; where one lies between `right` and `left`, the two
-      // are no longer neighbours there and this branch does not exist (the new pairs are jobs).
+    // Where an element found at the start lies between `right` and `left` there, the two are no
+    // longer neighbours and this branch does not exist: the start gets the elements found at it (the
+    // new pairs are jobs). Elsewhere around the start they change nothing this branch needs, and the
+    // start is left as it is (taking them in would re-pair branches already traced from it).
+    if (!joins.empty() && slotOf(orderWith(from, joins), right, left) < 0) {
       if (!merge(from, joins)) return fail("branch points of elements that do not fit together", x0);
-      slot = slotOf(nodes[from].elements, right, left);
-      if (slot < 0) return;
+      return;
     }
     if (!std::isfinite(best)) {
       const std::string pair = std::to_string(right) + " and " + std::to_string(left);
