@@ -214,3 +214,106 @@ TEST_CASE("mat arcs: glyph pieces with nearly tangent biarc joints (a font surve
     CHECK(bruteForce(approximateCurves(normalize(regions[0]), kDefaultCurveTolerance)) == "");
   }
 }
+
+TEST_CASE("mat arcs: nearly tangent joints of every pair of bends, convex and reflex") {
+  // Two elements meeting at the origin with tangents turning by ±θ, each a convex arc, a line or a
+  // concave arc, closed by three lines above (lengths differing, so that no four elements are
+  // co-circular). Where two circles nearly touch at their joint, the line of centres passes √(gap·R)
+  // off the joint (2e-3 in a fuzz finding at θ = 1.8e-4): the branch from the joint must run along the
+  // normal that stays the bisector, not along that line.
+  const double H = 1.5;
+  const double bends[] = {1 / 0.7, 1 / 3.0, 0.0, -1 / 3.0, -1 / 0.7};
+  int failed = 0, retried = 0, shapes = 0;
+  for (double k1 : bends) {
+    for (double k2 : bends) {
+      for (double theta : {1e-7, 1e-5, 5e-5, 7e-5, 3e-4, 1e-3, -1e-5, -1e-3}) {
+        const Vec2 o{0, 0};
+        // The element ending at o, of tangent angle -θ/2 there, and the one leaving o at +θ/2.
+        auto piece = [&](double k, double angle, bool ending) -> Element {
+          const double L = ending ? 0.6 : 0.45;
+          const Vec2 t{std::cos(angle), std::sin(angle)};
+          if (k == 0) return ending ? Element{Line{o - L * t, o}} : Element{Line{o, o + L * t}};
+          const Vec2 c = o + (1 / k) * perpLeft(t);
+          const double at = std::atan2(o.y - c.y, o.x - c.x);
+          Arc a = Arc::fromAngles(c, 1 / std::abs(k), ending ? at - k * L : at, k * L);
+          (ending ? a.end : a.start) = o;
+          return a;
+        };
+        const Element e1 = piece(k1, -theta / 2, true), e2 = piece(k2, theta / 2, false);
+        const Vec2 a = startPoint(e1), b = endPoint(e2);
+        Shape s;
+        s.outer.elements = {e1, e2, Line{b, {b.x, H}}, Line{{b.x, H}, {a.x, H}}, Line{{a.x, H}, a}};
+        INFO("bends " << k1 << ", " << k2 << ", turn " << theta);
+        REQUIRE(validate(s).empty());
+        ++shapes;
+        const std::string diff = bruteForce(s, {}, 50);
+        if (!diff.empty() && ++failed <= 5) CHECK(diff == "");
+        // Traced at the first tolerance: another one would only hide a wrong bisector (at a smaller
+        // one the circles no longer touch, and their exact conic is traced instead).
+        const MedialAxis m = computeMedialAxis(s);
+        if (m.tolerance != MatParams{}.merge_tolerance * s.boundingBox().diagonal() && ++retried <= 5) {
+          CHECK(m.tolerance == MatParams{}.merge_tolerance * s.boundingBox().diagonal());
+        }
+      }
+    }
+  }
+  CHECK(failed == 0);
+  CHECK(retried == 0);
+  CHECK(shapes == 200);
+}
+
+TEST_CASE("mat arcs: a convex arc collapsing at its centre from a nearly tangent joint") {
+  // A convex arc of radius 0.5 from a reflex vertex a, sweeping 1 rad to a joint turning by θ into a
+  // line or an arc of either sense: the branch from the joint ends at the arc's centre c, or a little
+  // before it (by about θ²) where the second element is nearer than R there: on the arc's normal at a,
+  // found here by bisection. Along the line of centres of nearly tangent circles, which passes about
+  // R θ / 2 off the centre, the arc's distance would be that far off its radius there (a fuzz finding).
+  const double H = 1.5, R = 0.5;
+  int failed = 0;
+  for (double k : {1 / 0.7, 1 / 3.0, 0.0, -1 / 3.0, -1 / 0.7}) {
+    for (double theta : {1e-7, 1e-5, 5e-5, 7e-5, 1e-4, 3e-4, 1e-3}) {
+      const Vec2 o{0, 0}, c{R * std::sin(theta / 2), R * std::cos(theta / 2)};
+      const double at = std::atan2(o.y - c.y, o.x - c.x);
+      Arc first = Arc::fromAngles(c, R, at - 1.0, 1.0);
+      first.end = o;
+      const Vec2 t{std::cos(theta / 2), std::sin(theta / 2)};
+      const double length = k > 1 ? 0.84 : 0.9;
+      Element second = Line{o, o + length * t};
+      if (k != 0) {
+        const Vec2 kc = o + (1 / k) * perpLeft(t);
+        Arc a = Arc::fromAngles(kc, 1 / std::abs(k), std::atan2(o.y - kc.y, o.x - kc.x), k * length);
+        a.start = o;
+        second = a;
+      }
+      const Vec2 a = first.start, b = endPoint(second), q = a - Vec2{1, 0};
+      Shape s;
+      s.outer.elements = {first, second, Line{b, {b.x, H}}, Line{{b.x, H}, {q.x, H}}, Line{{q.x, H}, q}, Line{q, a}};
+      INFO("bend " << k << ", turn " << theta);
+      REQUIRE(validate(s).empty());
+      // At u from c towards a, the arc and a are at R - u; the second element is nearer at u = 0.
+      const Vec2 w = (a - c) / R;
+      double lo = 0, hi = R / 2;
+      for (int i = 0; i < 200; ++i) {
+        const double u = (lo + hi) / 2;
+        (distanceTo(second, c + u * w) < R - u ? lo : hi) = u;
+      }
+      const Vec2 end = c + lo * w;
+      const std::string diff = bruteForce(s, {}, 50);
+      const MedialAxis m = computeMedialAxis(s);
+      const double diag = s.boundingBox().diagonal();
+      bool found = false;
+      for (const auto& p : m.branch_points) {
+        found |= distance(p.position, end) <= 1e-8 * diag && std::abs(p.h - (R - lo)) <= 1e-8 * diag;
+      }
+      // Traced at the first tolerance: at a smaller one the circles no longer touch and their exact
+      // conic is traced instead, which would hide a wrong bisector.
+      const bool first_tolerance = m.tolerance == MatParams{}.merge_tolerance * diag;
+      if ((!diff.empty() || !found || !first_tolerance) && ++failed <= 5) {
+        CHECK(diff == "");
+        CHECK(found);
+        CHECK(first_tolerance);
+      }
+    }
+  }
+  CHECK(failed == 0);
+}

@@ -4,6 +4,7 @@
 #include "sites.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace matmesh::mat {
 namespace {
@@ -170,8 +171,6 @@ bool pointOnCurve(const Site& p, const Site& s, double tol) {
 }
 
 // The material normal of site s at its curve point q.
-Vec2 normalAt(const Site& s, Vec2 q) { return s.kind == Site::Kind::Line ? s.n : materialNormal(s, q); }
-
 // x = q + r d (the normal of a point site q lying on a curve), with a third site t: solve for r.
 int onNormal(Vec2 q, Vec2 d, const Site& t, double roots[2]) {
   switch (t.kind) {
@@ -252,6 +251,17 @@ Site siteOf(const MatElement& e) {
   }
   return {};
 }
+
+const Site& touchingSite(const Site& a, const Site& b) {
+  // Curvature towards the material: a convex circle's 1/R > a line's 0 > a concave circle's -1/R > a point's.
+  auto bend = [](const Site& s) {
+    if (s.kind == Site::Kind::Line) return 0.0;
+    return s.radius > 0 ? -s.sigma / s.radius : -std::numeric_limits<double>::infinity();
+  };
+  return bend(a) >= bend(b) ? a : b;
+}
+
+Vec2 normalAt(const Site& s, Vec2 q) { return s.kind == Site::Kind::Line ? s.n : materialNormal(s, q); }
 
 Bisector bisector(const Site& a, const Site& b, double tol) {
   if (a.kind == Site::Kind::Line && b.kind == Site::Kind::Line) return lineLine(a, b);

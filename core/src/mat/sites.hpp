@@ -56,6 +56,17 @@ struct Bisector {
 };
 Bisector bisector(const Site& a, const Site& b, double tol);
 
+/// Of two sites whose curves touch or nearly touch at a point (a joint of two elements): the one
+/// along whose normal there the two distances keep agreeing as far as their branch can run, to about
+/// the turn squared times that length: the one bending more towards the material (a convex arc
+/// before a line, a line before a concave arc, the smaller of two convex arcs, the larger of two
+/// concave ones). The other normal strays by the turn times the length, and the line of centres of
+/// two nearly tangent circles passes about √(gap·R) off the joint.
+const Site& touchingSite(const Site& a, const Site& b);
+
+/// The unit normal into the material at a point q of a site's curve (a line's normal anywhere).
+Vec2 normalAt(const Site& s, Vec2 q);
+
 /// A point where three site distances agree, and the common distance r.
 struct Equidistant {
   Vec2 x;

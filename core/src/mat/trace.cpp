@@ -675,42 +675,50 @@ struct Tracer {
     return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
   }
 
-  // Whether the convex joint of neighbours `right` and `left` (one of them an arc) is so nearly flat
-  // that the straight line between their normals there is their bisector to the tolerance all across
-  // the shape: for a turn θ and curvatures κ, the distances to the two elements along it differ by
-  // about s² sin²(θ/2) |κa - κb| / 2 at s from the joint, and the joint point (standing in for one of
-  // them in the intrusion solves) by s θ² / 8. The exact conic of two nearly tangent circles is too
-  // ill-conditioned to trace (its focal parameter cancels to nothing).
-  bool nearlyFlat(int right, int left) const {
+  // The element of neighbours `right` and `left` that ends at their joint, or -1 where they do not
+  // meet at a joint of their own (one of them a reflex vertex, or not neighbours).
+  int jointEnd(int right, int left) const {
     if (el[right].kind == MatElement::Kind::ReflexVertex || el[left].kind == MatElement::Kind::ReflexVertex) {
-      return false;
+      return -1;
     }
-    if (el[right].kind == MatElement::Kind::Line && el[left].kind == MatElement::Kind::Line) return false;
-    const int p = el[right].next == left ? right : left, q = p == right ? left : right;
-    if (el[p].next != q) return false;
-    const double theta = std::abs(mat::turn(mat::unitTangent(el[p], true), mat::unitTangent(el[q], false)));
-    auto curvature = [&](const MatElement& e) {
-      return e.kind == MatElement::Kind::Arc ? (e.ccw ? 1.0 : -1.0) / e.radius : 0.0;
-    };
-    const double s = std::sin(theta / 2);
-    return diag * diag * s * s * std::abs(curvature(el[p]) - curvature(el[q])) / 2 <= tol &&
-           diag * theta * theta / 8 <= tol;
+    if (el[right].next == left) return right;
+    return el[left].next == right ? left : -1;
+  }
+
+  // Whether the convex joint of neighbours `right` and `left` (one of them an arc) is so nearly flat
+  // that the normal there of the one bending more (touchingSite) is their bisector to the tolerance
+  // all across the shape. Along it, at t from the joint and for a turn θ, the other element's distance
+  // is t less about t θ² / 2, and for a convex arc of radius ρ > t less t² θ² / (2 (ρ - t)) besides
+  // (a convex `ref` ends the branch at its centre: t ≤ its radius). The exact conic of two nearly
+  // tangent circles is too ill-conditioned to trace (its focal parameter cancels to nothing).
+  bool nearlyFlat(int right, int left) const {
+    const int p = jointEnd(right, left);
+    if (p < 0 || (el[right].kind == MatElement::Kind::Line && el[left].kind == MatElement::Kind::Line)) return false;
+    const double theta = std::abs(mat::turn(mat::unitTangent(el[p], true), mat::unitTangent(el[el[p].next], false)));
+    const Site& ref = mat::touchingSite(sites[right], sites[left]);
+    const Site& other = &ref == &sites[right] ? sites[left] : sites[right];
+    auto convex = [](const Site& c) { return c.kind == Site::Kind::Circle && c.sigma < 0; };
+    const double t = convex(ref) ? std::min(diag, ref.radius) : diag;
+    double off = t * theta * theta / 2;
+    if (convex(other)) {
+      if (other.radius <= t) return false;
+      off += t * t * theta * theta / (2 * (other.radius - t));
+    }
+    return off <= tol;
   }
 
   // The bisector carrying the branch between elements right and left. At a flat joint it is the
-  // common normal there (r = the distance to the joint); from a convex vertex of two lines the angle
-  // bisector through the vertex itself, its direction from the sum of the normals, which stays exact
-  // where the lines are nearly parallel and their computed intersection would be far off.
+  // normal there of the one bending more (touchingSite; r = the distance to the joint); from a convex
+  // vertex of two lines the angle bisector through the vertex itself, its direction from the sum of
+  // the normals, which stays exact where the lines are nearly parallel and their computed
+  // intersection would be far off.
   mat::Bisector branchBisector(int right, int left, const Vec2* joint, const Vec2* vertex) const {
     if (joint) {
-      // Between the two normals at the joint (they agree at a flat one, nearly at a nearly flat one).
-      const Vec2 na = perpLeft(mat::unitTangent(el[right], el[right].end == *joint));
-      const Vec2 nb = perpLeft(mat::unitTangent(el[left], el[left].end == *joint));
       mat::Bisector b;
       b.curve.kind = MaCurve::Kind::Line;
       b.curve.origin = *joint;
-      b.curve.direction = (na + nb) / norm(na + nb);
-      b.r = {RadiusFunction::Of::T, 0.0, dot(na, b.curve.direction), 0.0};
+      b.curve.direction = mat::normalAt(mat::touchingSite(sites[right], sites[left]), *joint);
+      b.r = {RadiusFunction::Of::T, 0.0, 1.0, 0.0};
       b.ok = true;
       return b;
     }
@@ -727,14 +735,25 @@ struct Tracer {
       b.ok = true;
       return b;
     }
-    mat::Bisector b = mat::bisector(a, c, tol);
+    // The conic about the centre of the circle bending more: a branch of a convex arc ends at its
+    // centre at the latest, where a thin conic (nearly tangent circles) wraps round its focus, and
+    // polar coordinates about the other focus would lose there what the cosine keeps of its angle.
+    const bool swap = a.circular() && c.circular() && &mat::touchingSite(a, c) == &c;
+    mat::Bisector b = swap ? mat::bisector(c, a, tol) : mat::bisector(a, c, tol);
     // Sites touching within the tolerance give the normal at their touching point; from a vertex the
-    // elements share, that point is the vertex (a nearly tangent arc would put it a little off).
-    if (vertex && b.ok && b.curve.kind == MaCurve::Kind::Line && b.r.of == RadiusFunction::Of::T &&
-        b.r.constant == 0.0 && b.r.slope == 1.0) {
+    // elements share, that point is the vertex (a nearly tangent arc would put it a little off), and
+    // the normal there the one that stays their bisector (touchingSite).
+    if (vertex && touching(b)) {
       b.curve.origin = *vertex;
+      b.curve.direction = mat::normalAt(mat::touchingSite(a, c), *vertex);
     }
     return b;
+  }
+
+  // Whether a bisector is the normal line at a point of both sites' curves (r = t from there).
+  static bool touching(const mat::Bisector& b) {
+    return b.ok && b.curve.kind == MaCurve::Kind::Line && b.r.of == RadiusFunction::Of::T && b.r.constant == 0.0 &&
+           b.r.slope == 1.0;
   }
 
   bool equidistantFrom(int e, Vec2 x, double r, double slack) const {
@@ -755,6 +774,12 @@ struct Tracer {
       joint = x0;
     }
     const mat::Bisector bis = branchBisector(right, left, flat ? &joint : nullptr, n.boundary ? &x0 : nullptr);
+    // Two elements of a joint touching within the tolerance (nearly tangent circles) have that normal
+    // for their bisector too: their branch is traced as from a flat joint.
+    if (!flat && n.boundary && jointEnd(right, left) >= 0 && touching(bis)) {
+      flat = true;
+      joint = x0;
+    }
     if (!bis.ok) {
       return fail("no bisector of elements " + std::to_string(right) + " and " + std::to_string(left), x0);
     }
@@ -835,9 +860,11 @@ struct Tracer {
     auto solve = [&](int g) {
       if (g == left || g == right || g == across) return;
       // Along the normal at a flat joint the two sites agree everywhere near it (arcs of one circle,
-      // tangent circles, collinear lines): the joint point stands in for one of them.
+      // tangent circles, collinear lines): the branch is the normal there of the one bending more, so
+      // the solves pair that site with the joint point, which stands in for the other.
+      const Site& first = flat ? mat::touchingSite(sites[right], sites[left]) : sites[right];
       const Site other = flat ? Site::point(joint) : sites[left];
-      int m = mat::equidistant(sites[right], other, sites[g], tol, sol);
+      int m = mat::equidistant(first, other, sites[g], tol, sol);
       for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g, true);
       if (el[g].kind == MatElement::Kind::ReflexVertex) return;
       // Its end points, where they are not reflex vertices (elements of their own).
@@ -845,7 +872,7 @@ struct Tracer {
         const bool reflex_start = el[el[g].prev].kind == MatElement::Kind::ReflexVertex && w == el[g].start;
         const bool reflex_end = el[el[g].next].kind == MatElement::Kind::ReflexVertex && w == el[g].end;
         if (reflex_start || reflex_end) continue;
-        m = mat::equidistant(sites[right], other, Site::point(w), tol, sol);
+        m = mat::equidistant(first, other, Site::point(w), tol, sol);
         for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g, false);
       }
     };
@@ -858,10 +885,14 @@ struct Tracer {
     }
     // A convex arc's region is the sector of its centre: a branch of it ends at the centre at the
     // latest, where the arc's offset collapses (beyond, its distance runs away from the bisector's).
+    // Where the other element is nearer than the radius there, if only by the slack (a conic passing
+    // the centre that closely), the branch ends before it, where an element bounding the sector comes
+    // in: the solves find that point, and the centre would be a second position of it.
     for (int v : {left, right}) {
       const MatElement& a = el[v];
       if (a.kind == MatElement::Kind::Arc && a.ccw &&
-          distance(bis.curve.at(bis.curve.param(a.center)), a.center) <= slack) {
+          distance(bis.curve.at(bis.curve.param(a.center)), a.center) <= slack &&
+          (flat || distanceTo(el[v == left ? right : left], a.center) >= a.radius - extra())) {
         consider(a.center, a.radius, -1, false);
       }
     }
