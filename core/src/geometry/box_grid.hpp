@@ -4,6 +4,8 @@
 
 #include <matmesh/geometry.hpp>
 
+#include "huge_pages.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -27,8 +29,8 @@ class BoxGrid {
     ny_ = std::clamp<long>(static_cast<long>(size.y / cell) + 1, 1, 4096);
     inv_x_ = size.x > 0 ? nx_ / size.x : 0;
     inv_y_ = size.y > 0 ? ny_ / size.y : 0;
-    boxes_.reserve(count);
-    entries_.reserve(2 * count);
+    reserveHuge(boxes_, count);
+    reserveHuge(entries_, 2 * count);
   }
 
   /// Adds box `b` under `id` (ids are small dense integers, 0..count-1).
@@ -54,9 +56,11 @@ class BoxGrid {
 
   /// Ends insertion; the queries below need it. Lays the cells out contiguously (a counting sort).
   void finish() {
+    reserveHuge(offsets_, static_cast<size_t>(nx_ * ny_) + 1);
     offsets_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
     for (const auto& [cell, id] : entries_) ++offsets_[cell + 1];
     for (size_t c = 1; c < offsets_.size(); ++c) offsets_[c] += offsets_[c - 1];
+    reserveHuge(ids_, entries_.size());
     ids_.resize(entries_.size());
     std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (const auto& [cell, id] : entries_) ids_[fill[cell]++] = id;

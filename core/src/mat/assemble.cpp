@@ -3,6 +3,7 @@
 // final: local maximum, where a contour vanishes; intermediate: fronts merging), the effective offset
 // distances H (eq. 8), the threshold angle TA (3.2) deciding which convex-vertex bisectors are MA
 // branches, and the Voronoi regions as faces of a half-edge structure (3.4).
+#include "../geometry/huge_pages.hpp"
 #include "diagram.hpp"
 
 #include <matmesh/curves.hpp>
@@ -88,7 +89,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   };
 
   // Branch points: one per node; initial ones are added where branches are split.
-  m.branch_points.reserve(d.nodes.size() + d.edges.size() / 4);
+  reserveHuge(m.branch_points, d.nodes.size() + d.edges.size() / 4);
   std::vector<int> convex_ok(d.nodes.size(), 0);
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     const auto& n = d.nodes[i];
@@ -210,8 +211,9 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     end_node[n.elements.back()] = i;
     if (n.elements.size() == 3) start_node[n.elements[1]] = end_node[n.elements[1]] = i;
   }
+  reserveHuge(m.regions, ne);
   m.regions.resize(ne);
-  m.half_edges.reserve(ne + 2 * m.branches.size());
+  reserveHuge(m.half_edges, ne + 2 * m.branches.size());
   for (int e = 0; e < ne; ++e) {
     if (start_node[e] < 0 || end_node[e] < 0) return fail("element " + std::to_string(e) + " has no end vertex");
     HalfEdge h;

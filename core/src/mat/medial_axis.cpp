@@ -3,6 +3,7 @@
 // printing, and the invariant checker.
 #include <matmesh/mat.hpp>
 
+#include "../geometry/huge_pages.hpp"
 #include "diagram.hpp"
 
 #include <cmath>
@@ -64,7 +65,7 @@ std::vector<MatElement> matElements(const Shape& shape) {
   // Each line or arc, and a reflex vertex after it or a full circle's second half: at most twice.
   size_t count = shape.outer.elements.size();
   for (const auto& h : shape.holes) count += h.elements.size();
-  out.reserve(2 * count);
+  reserveHuge(out, 2 * count);
   for (int l = 0; l <= static_cast<int>(shape.holes.size()); ++l) {
     const Loop& loop = l == 0 ? shape.outer : shape.holes[l - 1];
     const int n = static_cast<int>(loop.elements.size());

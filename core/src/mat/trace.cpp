@@ -26,6 +26,7 @@
 #include <matmesh/mat.hpp>
 
 #include "../geometry/box_grid.hpp"
+#include "../geometry/huge_pages.hpp"
 #include "diagram.hpp"
 
 #include <algorithm>
@@ -116,16 +117,17 @@ struct Tracer {
         hole_points(Box{{0, 0}, {1, 1}}, 1), tested(elements.size(), -1), walked(elements.size(), -1),
         cell(std::max(8 * near(), 1e-300)), first_link(elements.size(), -1), link_count(elements.size(), 0) {
     // About one boundary vertex and two interior nodes per element, three edges per node.
-    nodes.reserve(3 * elements.size());
-    attached.reserve(3 * elements.size());
-    links.reserve(8 * elements.size());
-    next_in_cell.reserve(3 * elements.size());
-    edges.reserve(4 * elements.size());
-    sides.reserve(4 * elements.size());
+    reserveHuge(nodes, 3 * elements.size());
+    reserveHuge(attached, 3 * elements.size());
+    reserveHuge(links, 8 * elements.size());
+    reserveHuge(next_in_cell, 3 * elements.size());
+    reserveHuge(edges, 4 * elements.size());
+    reserveHuge(sides, 4 * elements.size());
     size_t bucket_count = 64;
     while (bucket_count < 4 * elements.size()) bucket_count *= 2;
+    reserveHuge(buckets, bucket_count);
     buckets.assign(bucket_count, -1);
-    sites.reserve(el.size());
+    reserveHuge(sites, el.size());
     for (int i = 0; i < static_cast<int>(el.size()); ++i) {
       sites.push_back(mat::siteOf(el[i]));
       mean_length += distance(el[i].start, el[i].end);
