@@ -831,11 +831,15 @@ struct Tracer {
       const bool near_start = (bis.curve.kind != MaCurve::Kind::Line || s <= near()) && distance(x, x0) <= near();
       if (near_start) {
         // The start vertex itself, found again; with an element it lacks, that element is at it too
-        // (its distance there differing from the others' by more than aroundPoint admits, less than
-        // near()): the vertex gets it before any branch leaves it between the wrong elements. As
+        // (its distance there differing from the others' by more than aroundPoint admits): the vertex
+        // gets it before any branch leaves it between the wrong elements. Found within near() of the
+        // start, as a branch arriving there would be (findNode), its distance at the start is within
+        // twice that (r is 1-Lipschitz): with near() alone, a vertex 1.04e-8 away whose element was
+        // 1.19e-8 off the start's radius (tol 1.4e-9) was taken as the start by the branch arriving
+        // later, but not joined to it before (the 10⁶ polygon plate's failure at two tolerances). As
         // itself only, its foot on it as strictly as aroundPoint takes it (an element whose nearest
         // point is a vertex of the node's is not at the node).
-        if (g >= 0 && !n.boundary && !own() && atDistance(g, x0, n.r, near(), extra()) &&
+        if (g >= 0 && !n.boundary && !own() && atDistance(g, x0, n.r, 2 * near(), extra()) &&
             onLocus(g, x0, {right, left}) && equidistant() && std::find(joins.begin(), joins.end(), g) == joins.end()) {
           joins.push_back(g);
         }
