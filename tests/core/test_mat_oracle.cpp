@@ -271,6 +271,34 @@ TEST_CASE("mat oracle: jittered grids of square holes are traced at every seed")
   CHECK(failed == 0);
 }
 
+TEST_CASE("mat oracle: nearly coincident vertices among hexagon holes of the 10^6 polygon plate") {
+  // Seven of the benchmark's 10^6-segment plate's hexagons (on its grid of 2^30), about a vertex of
+  // three elements with a fourth 1.19e-8 off its radius and a vertex of that fourth 1.04e-8 away. The
+  // start took no fourth element, a branch arriving later took the other vertex for it, and the axis
+  // failed at two tolerances ("branch points of elements that do not fit together").
+  const double w = 1073741760;
+  const IPoly plate{{{0, 0}, {w, 0}, {w, w}, {0, w}},
+                    {{664994948, 886168888}, {665211776, 885408042}, {664414933, 884881388},
+                     {663934944, 885490812}, {663919457, 886067516}, {664380596, 886542499}},
+                    {{667630480, 885183101}, {667037526, 884840890}, {666439603, 884979660},
+                     {666210170, 885835546}, {667069454, 886177630}, {667733088, 885831250}},
+                    {{667145353, 887437910}, {666209315, 887739572}, {666123202, 888353372},
+                     {666810445, 888895056}, {667260229, 889011129}, {667759163, 888213040}},
+                    {{666272593, 890424618}, {666638142, 891042383}, {667397311, 891472570},
+                     {667821686, 890775478}, {667588993, 890193411}, {667044070, 890082961}},
+                    {{669448476, 885932915}, {670346603, 885979144}, {670469363, 885445342},
+                     {669950477, 884815982}, {669244516, 884581369}, {668932250, 885553498}},
+                    {{669122999, 887833096}, {669281519, 888704467}, {669932132, 888660113},
+                     {670441742, 888316269}, {670494154, 887744317}, {669713645, 887261489}},
+                    {{670234308, 891047491}, {670296317, 890149088}, {669385372, 889912376},
+                     {668708482, 890311045}, {668844425, 890906783}, {669407827, 891172173}}};
+  CHECK(compareWithBoost(plate) == "");
+  const Shape shape = toShape(plate);
+  const MedialAxis m = computeMedialAxis(shape, {.threshold_angle_deg = 180});
+  CHECK(m.error == "");
+  CHECK(m.tolerance == MatParams{}.merge_tolerance * shape.boundingBox().diagonal());
+}
+
 // Spiky random stars of 1,000 vertices (radii 0.3..1 of 1e6, integer coordinates): nearly flat reflex
 // vertices whose two normals end at nearly coincident vertices, and near-coincident vertex clusters.
 std::vector<Vec2> spikyStar(unsigned seed) {
