@@ -271,6 +271,42 @@ TEST_CASE("mat oracle: jittered grids of square holes are traced at every seed")
   CHECK(failed == 0);
 }
 
+TEST_CASE("mat oracle: nearly exact grids of square holes are traced at the first tolerance") {
+  // Grids of g×g square holes in the unit square, every vertex moved by up to 1e-13 or 1e-10: the
+  // gaps' walls are nearly parallel, their bisectors' intersections up to 5e8 away (a parameter
+  // counted from there rounded to 1e-7), and up to five elements nearly co-circular at the crossings.
+  // All of these needed a second tolerance before.
+  int retried = 0, cases = 0;
+  for (int g : {3, 5, 6, 7}) {
+    for (double eps : {1e-13, 1e-10}) {
+      for (unsigned seed = 0; seed < 5; ++seed) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> u(-1, 1);
+        auto moved = [&](double x, double y) { return Vec2{x + eps * u(rng), y + eps * u(rng)}; };
+        Shape s{test::polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), {}};
+        const double cell = 1.0 / g, side = cell / 2;
+        for (int i = 0; i < g; ++i) {
+          for (int j = 0; j < g; ++j) {
+            const double x = (i + 0.25) * cell, y = (j + 0.25) * cell;
+            s.holes.push_back(test::polygon({moved(x, y), moved(x, y + side), moved(x + side, y + side), moved(x + side, y)}));
+          }
+        }
+        REQUIRE(!hasErrors(validate(s)));
+        const MedialAxis m = computeMedialAxis(s);
+        ++cases;
+        INFO("g " << g << " eps " << eps << " seed " << seed);
+        CHECK(m.error == "");
+        CHECK(checkMedialAxis(m).empty());
+        if (m.tolerance != MatParams{}.merge_tolerance * s.boundingBox().diagonal() && ++retried <= 3) {
+          CHECK(m.tolerance == MatParams{}.merge_tolerance * s.boundingBox().diagonal());
+        }
+      }
+    }
+  }
+  CHECK(retried == 0);
+  CHECK(cases == 40);
+}
+
 TEST_CASE("mat oracle: nearly coincident vertices among hexagon holes of the 10^6 polygon plate") {
   // Seven of the benchmark's 10^6-segment plate's hexagons (on its grid of 2^30), about a vertex of
   // three elements with a fourth 1.19e-8 off its radius and a vertex of that fourth 1.04e-8 away. The

@@ -112,6 +112,22 @@ Bisector lineLine(const Site& a, const Site& b) {
     out.ok = true;
     return out;
   }
+  if (c < 0) {
+    // Lines facing each other (the walls of a gap): where they are nearly parallel their intersection
+    // lies far off (5e8 of a unit shape's diagonal beside the nearly exact grids of square holes), and
+    // a parameter counted from there would round to 1e-7. The bisector (a.n - b.n)·x = a.n·a.p - b.n·b.p
+    // is well conditioned: its point nearest the two lines' points is the origin, r linear from there.
+    const Vec2 normal = a.n - b.n, m = 0.5 * (a.p + b.p);
+    const double nn = dot(normal, normal);
+    const Vec2 o = m - ((dot(normal, m) - (dot(a.n, a.p) - dot(b.n, b.p))) / nn) * normal;
+    Vec2 d = perpLeft(normal) / std::sqrt(nn);
+    if (dot(a.n, d) < 0) d = -d;
+    out.curve.origin = o;
+    out.curve.direction = d;
+    out.r = {RadiusFunction::Of::T, a.dist(o), dot(a.n, d), 0.0};
+    out.ok = true;
+    return out;
+  }
   // The intersection o of the lines (r = 0 there), then the direction along which both grow equally.
   const double ma = dot(a.n, a.p), mb = dot(b.n, b.p);
   const Vec2 o{(ma * b.n.y - mb * a.n.y) / s, (a.n.x * mb - b.n.x * ma) / s};

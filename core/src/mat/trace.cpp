@@ -846,8 +846,9 @@ struct Tracer {
         return;
       }
       if (!(s > 0) || s > s_max || s >= best) return;
-      // Another computed position of the start vertex itself (see reach).
-      if (distance(x, x0) <= reach(nodes[from].r) && own()) return;
+      // Another computed position of the start vertex itself (see reach), unless it is a vertex of
+      // its own already (a cluster of nearly co-circular elements split into several).
+      if (distance(x, x0) <= reach(nodes[from].r) && own() && findNode(x, from) < 0) return;
       if (!equidistant()) return;
       best = s;
       bx = x;
