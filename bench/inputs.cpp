@@ -57,9 +57,18 @@ std::vector<double> starAngles(size_t n, std::mt19937_64& rng) {
 // The star polygon: random radii, except that a vertex whose two edges would pass within 4e-6 of the
 // diagonal of each other's far end (a spike sharper than validate's 1e-6 touching tolerance allows) gets
 // the mean radius of its neighbours, so that the inputs stay valid shapes (at sizes where any can be).
+// Beyond n ≈ 1.5e5 random angles cannot keep the gaps long enough at radius 0.3 (see starAngles; the 10⁶
+// star touched itself): the angles are then evenly spaced and the radii drawn in [0.9, 1], where the
+// gaps (2π/n at radius 0.9: 2e-6 of the diagonal at 10⁶) stay above validate's touching tolerance.
 IntLoop starPoints(size_t n, std::mt19937_64& rng) {
-  const std::vector<double> angles = starAngles(std::max<size_t>(n, 3), rng);
-  std::uniform_real_distribution<double> ur(0.3, 1.0);
+  const bool dense = kPi / static_cast<double>(n) < 2e-5;
+  std::vector<double> angles;
+  if (dense) {
+    for (size_t i = 0; i < n; ++i) angles.push_back(2 * kPi * static_cast<double>(i) / static_cast<double>(n));
+  } else {
+    angles = starAngles(std::max<size_t>(n, 3), rng);
+  }
+  std::uniform_real_distribution<double> ur(dense ? 0.9 : 0.3, 1.0);
   const Vec2 c{kGrid / 2, kGrid / 2};
   const double scale = kGrid / 2 - 2;
   const size_t m = angles.size();
