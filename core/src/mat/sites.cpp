@@ -186,7 +186,6 @@ bool pointOnCurve(const Site& p, const Site& s, double tol) {
   return p.kind == Site::Kind::Point && s.kind != Site::Kind::Point && std::abs(s.dist(p.p)) <= tol;
 }
 
-// The material normal of site s at its curve point q.
 // x = q + r d (the normal of a point site q lying on a curve), with a third site t: solve for r.
 int onNormal(Vec2 q, Vec2 d, const Site& t, double roots[2]) {
   switch (t.kind) {
