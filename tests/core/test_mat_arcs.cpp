@@ -47,9 +47,8 @@ bool insidePolygon(const std::vector<Vec2>& p, Vec2 x) {
   return in;
 }
 
-// "" or the first problems found.
-std::string bruteForce(const Shape& shape, const MatParams& params = {}, int interior_points = 200) {
-  const MedialAxis m = computeMedialAxis(shape, params);
+// "" or the first problems found in the axis m of shape.
+std::string bruteForceAxis(const Shape& shape, const MedialAxis& m, int interior_points) {
   std::ostringstream os;
   if (!m.error.empty()) return "engine error: " + m.error;
   for (const auto& p : checkMedialAxis(m)) os << "invariant: " << p << "\n";
@@ -92,6 +91,10 @@ std::string bruteForce(const Shape& shape, const MatParams& params = {}, int int
     }
   }
   return os.str();
+}
+
+std::string bruteForce(const Shape& shape, const MatParams& params = {}, int interior_points = 200) {
+  return bruteForceAxis(shape, computeMedialAxis(shape, params), interior_points);
 }
 
 Loop bentPolygon(const std::vector<Vec2>& p, std::mt19937& rng, double max_bulge) {
@@ -246,11 +249,11 @@ TEST_CASE("mat arcs: nearly tangent joints of every pair of bends, convex and re
         INFO("bends " << k1 << ", " << k2 << ", turn " << theta);
         REQUIRE(validate(s).empty());
         ++shapes;
-        const std::string diff = bruteForce(s, {}, 50);
+        const MedialAxis m = computeMedialAxis(s);
+        const std::string diff = bruteForceAxis(s, m, 50);
         if (!diff.empty() && ++failed <= 5) CHECK(diff == "");
         // Traced at the first tolerance: another one would only hide a wrong bisector (at a smaller
         // one the circles no longer touch, and their exact conic is traced instead).
-        const MedialAxis m = computeMedialAxis(s);
         if (m.tolerance != MatParams{}.merge_tolerance * s.boundingBox().diagonal() && ++retried <= 5) {
           CHECK(m.tolerance == MatParams{}.merge_tolerance * s.boundingBox().diagonal());
         }
@@ -298,8 +301,8 @@ TEST_CASE("mat arcs: a convex arc collapsing at its centre from a nearly tangent
         (distanceTo(second, c + u * w) < R - u ? lo : hi) = u;
       }
       const Vec2 end = c + lo * w;
-      const std::string diff = bruteForce(s, {}, 50);
       const MedialAxis m = computeMedialAxis(s);
+      const std::string diff = bruteForceAxis(s, m, 50);
       const double diag = s.boundingBox().diagonal();
       bool found = false;
       for (const auto& p : m.branch_points) {
