@@ -26,6 +26,7 @@
 #include <matmesh/mat.hpp>
 
 #include "../geometry/box_grid.hpp"
+#include "../geometry/disc_hull.hpp"
 #include "../geometry/huge_pages.hpp"
 #include "diagram.hpp"
 
@@ -33,6 +34,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace matmesh {
@@ -577,8 +579,20 @@ struct Tracer {
     const Vec2 pa = b.curve.at(ta), pb = b.curve.at(tb);
     const double tm = (ta + tb) / 2;
     const Vec2 pm = b.curve.at(tm);
+    // On a straight piece with r convex in t (linear, or the hypot of two points' bisector), every disc
+    // lies inside the disc of the radius interpolated between the ends, so all of them inside the
+    // hull of the two end discs. Where r falls or rises steeply along the piece (a branch running from
+    // the boundary into a wide core), that is far less than the capsule of the largest radius, whose
+    // walks would follow the loops round much of the core's rim (measured on a star of 10⁴ spikes
+    // about a nearly co-circular core: 85 branches walked 155,491 elements, 27 % of all instructions).
+    const bool convex = straight && (b.r.of == RadiusFunction::Of::T || b.r.slope >= 0);
+    const double ra = convex ? std::max(b.r(b.curve, ta), 0.0) + near() : 0.0;
+    const double rb = convex ? std::max(b.r(b.curve, tb), 0.0) + near() : 0.0;
+    const bool hulled = convex && ra != rb;  // else the hull is the capsule
     double reach_of_piece = 0.0;
-    if (straight) {
+    if (convex) {
+      reach_of_piece = std::max(ra, rb);
+    } else if (straight) {
       reach_of_piece = std::max(radiusRange(b, ta, tb).second, 0.0) + near();
     } else {
       // A point at arc length l from the midpoint has its disc inside the disc of radius r(tm) + 2 l.
@@ -587,6 +601,11 @@ struct Tracer {
     }
     const double r2 = reach_of_piece * reach_of_piece;
     const Vec2 lo{std::min(pa.x, pb.x), std::min(pa.y, pb.y)}, hi{std::max(pa.x, pb.x), std::max(pa.y, pb.y)};
+    std::optional<DiscHull> hull;  // built for the first element the box test does not rule out
+    auto inHull = [&]() -> const DiscHull& {
+      if (!hull) hull.emplace(pa, ra, pb, rb);
+      return *hull;
+    };
     auto nearPiece = [&](int g) {
       if (!straight) return squaredDistance(g, pm) <= r2;
       // Most walks end at an element whose box alone is too far.
@@ -596,6 +615,8 @@ struct Tracer {
         const double dy = std::max({std::min(a.y, b.y) - hi.y, lo.y - std::max(a.y, b.y), 0.0});
         if (dx * dx + dy * dy > r2) return false;
       }
+      if (hulled && el[g].kind == MatElement::Kind::Line) return inHull().meetsSegment(el[g].start, el[g].end);
+      if (hulled && el[g].kind == MatElement::Kind::ReflexVertex) return inHull().containsPoint(el[g].center);
       return squaredDistanceToSegment(g, pa, pb) <= r2;
     };
     auto walk = [&](int g) {
@@ -622,7 +643,7 @@ struct Tracer {
     };
     auto nearPoint = [&](Vec2 p) {
       const Vec2 q = straight ? closestOnSegment(p, pa, pb) : pm;
-      return dot(p - q, p - q) <= r2;
+      return dot(p - q, p - q) <= r2 && (!hulled || inHull().containsPoint(p));
     };
     auto test = [&](int h) {
       const auto& x = hole_extremes[h];
