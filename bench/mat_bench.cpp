@@ -56,7 +56,10 @@ struct Options {
   size_t cgal_min = 10000, cgal_max = 100000;
   std::vector<std::string> families;
   std::vector<std::string> algorithms{"ours", "boost", "cgal"};
-  int runs = 5, runs_large = 3;  // runs_large at n >= 1e6
+  // runs_small at n <= 1e4, where a run takes a fraction of a second and the shared machine's noise
+  // (runs of one input differing by half, in two clusters) would decide a median of five; runs_large
+  // at n >= 1e6.
+  int runs = 5, runs_small = 11, runs_large = 3;
   double timeout_s = 300;
   uint64_t seed = 1;
   std::string cgal_traits = "filtered";
@@ -198,7 +201,8 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
   os << "- compiler: " << m.compiler << "; Boost " << boostVersion() << ", CGAL " << cgalVersion() << "\n";
   os << "- CGAL traits: "
      << cgalTraitsName(o.cgal_traits == "inexact" ? CgalTraits::Inexact : CgalTraits::Filtered) << "\n";
-  os << "- median of " << o.runs << " runs (" << o.runs_large << " at n ≥ 10⁶), each in a forked child; "
+  os << "- median of " << o.runs << " runs (" << o.runs_small << " at n ≤ 10⁴, " << o.runs_large
+     << " at n ≥ 10⁶), each in a forked child; "
      << "seed " << o.seed << "; timeout " << o.timeout_s << " s per run; whole benchmark "
      << fmt("%.0f", total_s) << " s\n";
   os << "- n: our boundary elements (lines or arcs); segments: what Boost and CGAL get (the same lines, "
@@ -280,8 +284,13 @@ nlohmann::ordered_json toJson(const std::vector<Row>& rows, const Machine& m, co
                   {"kernel", m.kernel},    {"compiler", m.compiler}, {"load_start", m.load_start},
                   {"load_end", m.load_end}};
   j["versions"] = {{"boost", boostVersion()}, {"cgal", cgalVersion()}};
-  j["options"] = {{"runs", o.runs},        {"runs_large", o.runs_large},   {"timeout_s", o.timeout_s},
-                  {"seed", o.seed},        {"cgal_traits", o.cgal_traits}, {"cgal_min", o.cgal_min},
+  j["options"] = {{"runs", o.runs},
+                  {"runs_small", o.runs_small},
+                  {"runs_large", o.runs_large},
+                  {"timeout_s", o.timeout_s},
+                  {"seed", o.seed},
+                  {"cgal_traits", o.cgal_traits},
+                  {"cgal_min", o.cgal_min},
                   {"cgal_max", o.cgal_max}};
   j["total_seconds"] = total_s;
   auto& results = j["results"] = nlohmann::ordered_json::array();
@@ -363,6 +372,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--runs", o.runs, "runs per measurement (median)")->capture_default_str();
+  app.add_option("--runs-small", o.runs_small, "runs per measurement at n <= 1e4")->capture_default_str();
   app.add_option("--runs-large", o.runs_large, "runs per measurement at n >= 1e6")->capture_default_str();
   app.add_option("--timeout", o.timeout_s, "seconds before one run is killed")->capture_default_str();
   app.add_option("--seed", o.seed, "base seed of the random inputs")->capture_default_str();
@@ -456,7 +466,7 @@ int main(int argc, char** argv) {
       }
       std::cerr << familyName(f) << " size " << n << ": " << row.elements << " elements, " << row.segments
                 << " segments" << (row.validation.empty() ? "" : ", INVALID: " + row.validation) << "\n";
-      const int runs = n >= 1000000 ? o.runs_large : o.runs;
+      const int runs = n >= 1000000 ? o.runs_large : n <= 10000 ? o.runs_small : o.runs;
       for (int run = 0; run < runs; ++run) {
         // Algorithms alternate within each round so that a noisy spell hits all of them alike.
         for (Algorithm a : kAlgorithms) {
