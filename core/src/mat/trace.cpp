@@ -980,7 +980,7 @@ struct Tracer {
       // 10 % fewer instructions on the 10⁴ square plate, 4 % at 10⁵; the stars, whose elements crowd
       // about such starts, unchanged). At a boundary vertex (r0 = 0) the empty start is the only
       // length known, and the end usually lies a fraction of it beyond: the growth starts at half of
-      // it (measured: 3.4 % fewer instructions on the 10⁴ square plate, where a reflex vertex's normal
+      // it (measured: 2.9 % fewer instructions on the 10⁴ square plate, where a reflex vertex's normal
       // took two pieces after the empty one, 2.4 % on the polygon plate; unchanged at 10⁵ and on the
       // stars and arcs).
       if (reach > 0) grow = std::max({grow, std::min(r0, 4 * clear), clear / 2});
