@@ -2,12 +2,11 @@
 // branches, the grids' cells, the medial axis's half-edges). Every fresh 4 KiB page costs a fault on
 // first touch, several microseconds on a virtual machine; a 2 MiB page takes one. Measured on the
 // plate of 10⁵ segments with square holes: 37,000 faults in computeMedialAxis without, 4,800 with
-// (a fresh process), and 1.42 s against 1.0 s in the benchmark's forked runs; on this machine, in a
-// forked process, 4 MiB filled in 4 KiB pages takes 10 to 16 ms, in 2 MiB pages 0.4 ms, and the
-// blocks of 1 to 4 MiB made huge too (below) take the 10⁴ square plate from 3,565 faults to 2,414
-// (peak memory 19.9 to 21.1 MB, as the last page of a block is whole). Linux grants
-// them on request (madvise mode, the usual default); elsewhere, or where they are off, this does
-// nothing.
+// (a fresh process), and 1.42 s against 1.0 s in the benchmark's forked runs. In a forked process
+// here, 4 MiB filled in 4 KiB pages takes 10 to 16 ms, in 2 MiB pages 0.4 ms; making the blocks of
+// 1 to 4 MiB huge too (reserveHuge) takes the 10⁴ square plate from 3,565 faults to 2,414 (peak memory
+// 19.9 to 21.1 MB, as a block's last page is whole). Linux grants them on request (madvise mode, the
+// usual default); elsewhere, or where they are off, this does nothing.
 #pragma once
 
 #include <cstddef>
