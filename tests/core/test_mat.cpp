@@ -66,3 +66,25 @@ TEST_CASE("mat: a random star scaled by 2^-30 to 2^30 has the same axis, scaled"
     }
   }
 }
+
+TEST_CASE("mat: a shape and its normalised form have the same axis, element for element") {
+  // computeMedialAxis reads each loop in the orientation normalize gives it, without a copy: every
+  // combination of an outer loop and holes given either way round must give the normalised axis.
+  const Loop outer = test::regularPolygon({0, 0}, 10, 7);
+  const std::vector<Loop> holes = {test::rectangle({-4, -2}, {-1, 1}), test::circle({3, 2}, 1.5),
+                                   test::regularPolygon({2, -4}, 1.5, 5, 0.3)};
+  Shape normal{outer, {}};
+  for (const Loop& h : holes) normal.holes.push_back(h.signedArea() > 0 ? h.reversed() : h);
+  const MedialAxis expected = computeMedialAxis(normal);
+  REQUIRE(problems(expected).empty());
+  for (int flips = 1; flips < 16; ++flips) {
+    Shape s = normal;
+    if (flips & 1) s.outer = s.outer.reversed();
+    for (int h = 0; h < 3; ++h) {
+      if (flips & (2 << h)) s.holes[h] = s.holes[h].reversed();
+    }
+    CAPTURE(flips);
+    const MedialAxis m = computeMedialAxis(s);
+    CHECK(m == expected);
+  }
+}

@@ -46,8 +46,8 @@ struct MatElement {
   Kind kind = Kind::Line;
   int loop = 0;     // 0 the outer loop, k > 0 hole k (Shape::holes[k-1])
   int element = 0;  // index in that loop; a reflex vertex refers to the element that starts at it
-  Vec2 start, end;
-  Vec2 center;          // arcs and reflex vertices
+  Vec2 start{0.0}, end{0.0};  // (glm leaves a vector uninitialised; equality compares every field)
+  Vec2 center{0.0};           // arcs and reflex vertices
   double radius = 0.0;  // arcs
   bool ccw = true;      // arcs: counter-clockwise about `center`
   int prev = -1, next = -1;  // the neighbouring MAT elements along the loop
@@ -206,9 +206,10 @@ struct MedialAxis {
   bool operator==(const MedialAxis&) const = default;
 };
 
-/// The MAT elements of a normalised, validated shape of lines and arcs (curves approximated before):
-/// its lines and arcs in loop order, each followed by a reflex vertex element where the loop turns
-/// into the material at the element's end. O(n).
+/// The MAT elements of a validated shape of lines and arcs (curves approximated before), as of its
+/// normalised form (normalize: element indices are those of its loops): its lines and arcs in loop
+/// order, each followed by a reflex vertex element where the loop turns into the material at the
+/// element's end. O(n).
 std::vector<MatElement> matElements(const Shape& shape);
 
 /// The medial axis transform of a validated shape of lines and arcs (Algorithm 1). The shape is

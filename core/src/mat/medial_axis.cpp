@@ -70,8 +70,12 @@ std::vector<MatElement> matElements(const Shape& shape) {
     const Loop& loop = l == 0 ? shape.outer : shape.holes[l - 1];
     const int n = static_cast<int>(loop.elements.size());
     const int first = static_cast<int>(out.size());
+    // The loop as normalize would orient it (material on the left), read in place: copying the shape
+    // costs a page fault per 4 KiB of elements.
+    const bool flip = l == 0 ? loop.signedArea() < 0 : loop.signedArea() > 0;
+    auto at = [&](int i) { return flip ? reversed(loop.elements[n - 1 - i]) : loop.elements[i]; };
     for (int i = 0; i < n; ++i) {
-      const Element& e = loop.elements[i];
+      const Element e = at(i);
       MatElement m;
       m.loop = l;
       m.element = i;
@@ -94,7 +98,7 @@ std::vector<MatElement> matElements(const Shape& shape) {
       }
       out.push_back(m);
       // The joint at the element's end: with the material on the left, a right turn is reflex.
-      const Element& next = loop.elements[(i + 1) % n];
+      const Element next = at((i + 1) % n);
       if (mat::turn(tangent(e, true), tangent(next, false)) < -mat::kFlatAngle) {
         MatElement v;
         v.kind = MatElement::Kind::ReflexVertex;

@@ -1229,8 +1229,8 @@ MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol,
 
 }  // namespace
 
-MedialAxis computeMedialAxis(const Shape& input, const MatParams& params) {
-  const Shape shape = normalize(input);
+MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params) {
+  // No normalised copy: matElements reads each loop in the orientation normalize gives it.
   MedialAxis out;
   const double diag = shape.boundingBox().diagonal();
   for (const auto* loop : {&shape.outer}) {
