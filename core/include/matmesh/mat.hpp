@@ -212,9 +212,10 @@ struct MedialAxis {
 /// element's end. O(n).
 std::vector<MatElement> matElements(const Shape& shape);
 
-/// The medial axis transform of a validated shape of lines and arcs (Algorithm 1). The shape is
-/// normalised first. On an internal inconsistency, the result carries `error` naming the place instead
-/// of a wrong axis. Expected O(n log n) for n elements.
+/// The medial axis transform of a validated shape of lines and arcs (Algorithm 1), of the shape as
+/// normalize orients it (element indices are those of its normalised loops). On an internal
+/// inconsistency, the result carries `error` naming the place instead of a wrong axis. Expected
+/// O(n log n) for n elements.
 MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params = {});
 
 /// Invariants of a medial axis: index ranges, branch end points at the branch's ends with matching

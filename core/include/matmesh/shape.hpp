@@ -39,6 +39,9 @@ struct Shape {
 
 /// Outer loop counter-clockwise, holes clockwise.
 Shape normalize(Shape s);
+/// Whether normalize reverses `loop` (an outer loop turning clockwise, a hole counter-clockwise), for
+/// readers of a shape in its normalised orientation that do not copy it.
+bool normalizeReverses(const Loop& loop, bool hole);
 
 /// Joins two consecutive elements whose ends nearly coincide: moves the end of `prev` and the start of
 /// `next` onto one point chosen so that arcs keep their end points on their circles (the medial axis

@@ -72,7 +72,7 @@ std::vector<MatElement> matElements(const Shape& shape) {
     const int first = static_cast<int>(out.size());
     // The loop as normalize would orient it (material on the left), read in place: copying the shape
     // costs a page fault per 4 KiB of elements.
-    const bool flip = l == 0 ? loop.signedArea() < 0 : loop.signedArea() > 0;
+    const bool flip = normalizeReverses(loop, l > 0);
     auto at = [&](int i) { return flip ? reversed(loop.elements[n - 1 - i]) : loop.elements[i]; };
     for (int i = 0; i < n; ++i) {
       const Element e = at(i);

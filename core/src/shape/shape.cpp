@@ -191,10 +191,14 @@ bool Shape::contains(Vec2 p) const {
   return true;
 }
 
+bool normalizeReverses(const Loop& loop, bool hole) {
+  return hole ? loop.signedArea() > 0 : loop.signedArea() < 0;
+}
+
 Shape normalize(Shape s) {
-  if (s.outer.signedArea() < 0) s.outer = s.outer.reversed();
+  if (normalizeReverses(s.outer, false)) s.outer = s.outer.reversed();
   for (auto& h : s.holes)
-    if (h.signedArea() > 0) h = h.reversed();
+    if (normalizeReverses(h, true)) h = h.reversed();
   return s;
 }
 
