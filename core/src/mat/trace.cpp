@@ -567,16 +567,23 @@ struct Tracer {
         if (g != right && g != left) inward.push_back(g);
         return true;
       });
-      // A heap, not a sort: an overshooting disc can take in hundreds of elements of a nearly
-      // co-circular rim, and the first one solved usually cuts the piece (measured on a star of 10⁵
-      // spikes about such a core: 9.0 M elements pending in discs of more than 64, 2,313 solved).
+      // Many elements are popped from a heap, not sorted: an overshooting disc can take in hundreds
+      // of a nearly co-circular rim, and the first one solved usually cuts the piece (measured on a
+      // star of 10⁵ spikes about such a core: 9.0 M elements pending in discs of more than 64, 2,313
+      // solved). A few are sorted, as most of them are solved (a heap for all cost the plates 1 to 2 %
+      // more instructions).
+      const bool crowded = pending.size() > 8;
       auto deeper = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a > b; };
-      std::make_heap(pending.begin(), pending.end(), deeper);
+      if (crowded) {
+        std::make_heap(pending.begin(), pending.end(), deeper);
+      } else {
+        std::sort(pending.begin(), pending.end());
+      }
       bool cut = false;
-      for (auto end = pending.end(); end != pending.begin(); --end) {
-        std::pop_heap(pending.begin(), end, deeper);
-        solveOnce((end - 1)->second);
-        if ((cut = (endFound() - tb) * dir < 0)) break;
+      for (size_t k = 0; k < pending.size() && !cut; ++k) {
+        if (crowded) std::pop_heap(pending.begin(), pending.end() - k, deeper);
+        solveOnce(crowded ? pending[pending.size() - 1 - k].second : pending[k].second);
+        cut = (endFound() - tb) * dir < 0;
       }
       if (!cut) break;
       tb = endFound();
