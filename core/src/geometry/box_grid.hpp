@@ -29,8 +29,8 @@ class BoxGrid {
     ny_ = std::clamp<long>(static_cast<long>(size.y / cell) + 1, 1, 4096);
     inv_x_ = size.x > 0 ? nx_ / size.x : 0;
     inv_y_ = size.y > 0 ? ny_ / size.y : 0;
-    reserveHuge(boxes_, count);
-    reserveHuge(entries_, 2 * count);
+    boxes_.reserve(count);
+    entries_.reserve(2 * count);
   }
 
   /// Adds box `b` under `id` (ids are small dense integers, 0..count-1).
@@ -56,13 +56,13 @@ class BoxGrid {
 
   /// Ends insertion; the queries below need it. Lays the cells out contiguously (a counting sort).
   void finish() {
-    reserveHuge(offsets_, static_cast<size_t>(nx_ * ny_) + 1);
+    offsets_.reserve(static_cast<size_t>(nx_ * ny_) + 1);
     offsets_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
     for (const auto& [cell, id] : entries_) ++offsets_[cell + 1];
     for (size_t c = 1; c < offsets_.size(); ++c) offsets_[c] += offsets_[c - 1];
-    reserveHuge(ids_, entries_.size());
+    ids_.reserve(entries_.size());
     ids_.resize(entries_.size());
-    std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+    HugeVector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (const auto& [cell, id] : entries_) ids_[fill[cell]++] = id;
     entries_.clear();
     entries_.shrink_to_fit();
@@ -226,10 +226,10 @@ class BoxGrid {
   double eps_;
   long nx_ = 1, ny_ = 1;
   double inv_x_ = 0, inv_y_ = 0;
-  std::vector<std::pair<uint32_t, uint32_t>> entries_;  // (cell, id) until finish()
-  std::vector<uint32_t> offsets_, ids_;                   // cell c holds ids_[offsets_[c] .. offsets_[c+1])
-  std::vector<Box> boxes_;
-  mutable std::vector<uint32_t> seen_;
+  HugeVector<std::pair<uint32_t, uint32_t>> entries_;  // (cell, id) until finish()
+  HugeVector<uint32_t> offsets_, ids_;                   // cell c holds ids_[offsets_[c] .. offsets_[c+1])
+  HugeVector<Box> boxes_;
+  mutable HugeVector<uint32_t> seen_;
   mutable uint32_t stamp_ = 0;
 };
 

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 #ifdef __linux__
@@ -60,5 +61,54 @@ template <class T> void reserveHuge(std::vector<T>& v, size_t n) {
   madvise(reinterpret_cast<void*>(base), kHugePage, MADV_COLLAPSE);
 #endif
 }
+
+/// An allocator for the stage's own large arrays: a block from 1 MiB up is a mapping of its own in
+/// whole 2 MiB pages, aligned to 2 MiB and asked for huge pages, so that it faults once per 2 MiB
+/// wherever the process's heap stands. reserveHuge cannot promise that: glibc serves a block from its
+/// heap below its mmap threshold, which rises up to 32 MiB once a large block was freed, and in a
+/// forked process (the benchmark's runs, a server's workers) heap pages shared with the parent fault
+/// once per 4 KiB when first written. Measured in forked runs, the faults in computeMedialAxis with the
+/// tracer's, the grid's and the diagram's arrays in these blocks: 10⁵ square plate 13,215 to 11,162,
+/// 10⁶ square plate 123,284 to 105,427, dense 10⁵ star 15,075 to 10,447; the polygon plate's are
+/// nearly all in the MedialAxis's own arrays (std::vector, reserveHuge). Smaller blocks come from
+/// operator new.
+template <class T> struct HugeAllocator {
+  using value_type = T;
+  HugeAllocator() = default;
+  template <class U> HugeAllocator(const HugeAllocator<U>&) {}
+
+  static size_t mapped(size_t n) { return (n * sizeof(T) + kHugePage - 1) & ~(kHugePage - 1); }
+  static bool large(size_t n) { return n * sizeof(T) >= kHugePage / 2; }
+
+  T* allocate(size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (large(n)) {
+      // One page more than needed, then the unaligned head and the tail cut off.
+      const size_t size = mapped(n);
+      void* p = mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+      const uintptr_t a = reinterpret_cast<uintptr_t>(p), begin = (a + kHugePage - 1) & ~(kHugePage - 1);
+      if (begin > a) munmap(p, begin - a);
+      munmap(reinterpret_cast<void*>(begin + size), a + kHugePage - begin);
+      madvise(reinterpret_cast<void*>(begin), size, MADV_HUGEPAGE);
+      return reinterpret_cast<T*>(begin);
+    }
+#endif
+    return static_cast<T*>(::operator new(n * sizeof(T)));
+  }
+  void deallocate(T* p, size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (large(n)) {
+      munmap(p, mapped(n));
+      return;
+    }
+#endif
+    ::operator delete(p);
+  }
+  template <class U> bool operator==(const HugeAllocator<U>&) const { return true; }
+};
+
+/// A vector of the stage's own (not handed out) in HugeAllocator's blocks.
+template <class T> using HugeVector = std::vector<T, HugeAllocator<T>>;
 
 }  // namespace matmesh

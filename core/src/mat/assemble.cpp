@@ -90,7 +90,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
 
   // Branch points: one per node; initial ones are added where branches are split.
   reserveHuge(m.branch_points, d.nodes.size() + d.edges.size() / 4);
-  std::vector<int> convex_ok(d.nodes.size(), 0);
+  HugeVector<int> convex_ok(d.nodes.size(), 0);
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     const auto& n = d.nodes[i];
     BranchPoint p;
@@ -134,7 +134,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   const int first_split = static_cast<int>(d.nodes.size());
   const size_t traced = d.edges.size();
   m.branches = std::move(d.edges);
-  std::vector<EdgeSides> sides = std::move(d.sides);
+  HugeVector<EdgeSides> sides = std::move(d.sides);
   m.branches.resize(traced + splits.size());
   sides.resize(traced + splits.size());
   for (size_t i = traced, w = m.branches.size(), k = splits.size(); i-- > 0;) {
@@ -203,7 +203,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
 
   // Half-edges: every region's own element, then both sides of every branch, linked at the points.
   const int ne = static_cast<int>(el.size());
-  std::vector<int> start_node(ne, -1), end_node(ne, -1);
+  HugeVector<int> start_node(ne, -1), end_node(ne, -1);
   for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
     const auto& n = d.nodes[i];
     if (!n.boundary) continue;

@@ -4,6 +4,7 @@
 // kinds, offset stages and Voronoi regions.
 #pragma once
 
+#include "../geometry/huge_pages.hpp"
 #include "sites.hpp"
 
 #include <boost/container/small_vector.hpp>
@@ -61,9 +62,9 @@ struct EdgeSides {
 /// Edges are the branches as traced, start to end (voronoi_edge not yet decided), sides[i] the sides of
 /// edges[i]: the MedialAxis takes them over, so that the branches are not held twice.
 struct Diagram {
-  std::vector<DiagramNode> nodes;
+  HugeVector<DiagramNode> nodes;
   std::vector<MaBranch> edges;
-  std::vector<EdgeSides> sides;
+  HugeVector<EdgeSides> sides;
 };
 
 /// Branches (split at interior minima of r: initial branch points), branch point kinds from the radius

@@ -61,7 +61,7 @@ Box elementBox(const MatElement& e) {
 
 struct Tracer {
   const std::vector<MatElement>& el;
-  std::vector<Site> sites;
+  HugeVector<Site> sites;
   double diag = 1.0, tol = 1e-9;  // tol: absolute, equality of distances and positions
   double mean_length = 0.0;       // of the elements: the first piece of a branch searched for its end
   BoxGrid index;
@@ -76,23 +76,23 @@ struct Tracer {
   BoxGrid hole_points;
   std::vector<int> hole_seen;  // hole_seen[h] == the number of the trace that last solved hole h
   bool hasHoles() const { return hole_point.size() > 1; }
-  std::vector<int> tested;  // tested[g] == the number of the trace that last solved for element g
-  std::vector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
+  HugeVector<int> tested;  // tested[g] == the number of the trace that last solved for element g
+  HugeVector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
   std::vector<int> inward;  // searchPiece: the elements in a piece's end disc
   std::vector<std::pair<double, int>> pending;  // searchPiece: those not solved yet, by squared distance
   int trace_count = 0;
-  std::vector<Node> nodes;
-  std::vector<Attached> attached;  // of nodes[i]
+  HugeVector<Node> nodes;
+  HugeVector<Attached> attached;  // of nodes[i]
   // folded_into[i] >= 0: node i was found to be another computed position of that node (see fold).
-  std::vector<int> folded_into;
+  HugeVector<int> folded_into;
   std::vector<MaBranch> edges;
-  std::vector<mat::EdgeSides> sides;  // of edges[i]
+  HugeVector<mat::EdgeSides> sides;  // of edges[i]
   // Nodes by position: cells of side 8 near(), so that the nodes within near() of a point lie in its
   // own cell or, near a cell's side, in up to 2 × 2 cells. Cells are hashed into `buckets` (a power of
   // two, about four per element), each the head of a chain of nodes through `next_in_cell`; cells
   // sharing a bucket share its chain, which positions tell apart.
-  std::vector<int> buckets;
-  std::vector<int> next_in_cell;
+  HugeVector<int> buckets;
+  HugeVector<int> next_in_cell;
   double cell = 1.0;
   // A branch to trace: between elements `right` and `left` of the node (counter-clockwise), looked up
   // again when the job runs, as merging may have re-ordered the node's elements.
@@ -104,8 +104,8 @@ struct Tracer {
   struct Link {
     int node, next;
   };
-  std::vector<Link> links;
-  std::vector<int> first_link, link_count;
+  HugeVector<Link> links;
+  HugeVector<int> first_link, link_count;
   void link(int e, int node) {
     links.push_back({node, first_link[e]});
     first_link[e] = static_cast<int>(links.size()) - 1;
@@ -119,17 +119,17 @@ struct Tracer {
         hole_points(Box{{0, 0}, {1, 1}}, 1), tested(elements.size(), -1), walked(elements.size(), -1),
         cell(std::max(8 * near(), 1e-300)), first_link(elements.size(), -1), link_count(elements.size(), 0) {
     // About one boundary vertex and two interior nodes per element, three edges per node.
-    reserveHuge(nodes, 3 * elements.size());
-    reserveHuge(attached, 3 * elements.size());
-    reserveHuge(links, 8 * elements.size());
-    reserveHuge(next_in_cell, 3 * elements.size());
-    reserveHuge(edges, 4 * elements.size());
-    reserveHuge(sides, 4 * elements.size());
+    nodes.reserve(3 * elements.size());
+    attached.reserve(3 * elements.size());
+    folded_into.reserve(3 * elements.size());
+    links.reserve(8 * elements.size());
+    next_in_cell.reserve(3 * elements.size());
+    reserveHuge(edges, 4 * elements.size());  // handed to the MedialAxis as its branches
+    sides.reserve(4 * elements.size());
     size_t bucket_count = 64;
     while (bucket_count < 4 * elements.size()) bucket_count *= 2;
-    reserveHuge(buckets, bucket_count);
     buckets.assign(bucket_count, -1);
-    reserveHuge(sites, el.size());
+    sites.reserve(el.size());
     for (int i = 0; i < static_cast<int>(el.size()); ++i) {
       sites.push_back(mat::siteOf(el[i]));
       mean_length += distance(el[i].start, el[i].end);
