@@ -1190,6 +1190,11 @@ struct Tracer {
     }
   }
 
+  // First in, first out: the boundary vertices' branches are all traced before any from an interior
+  // node, and a node's own branches after those arriving at it in the meantime have completed its
+  // elements (merge). Depth first instead (last in, first out), branches leave nodes whose elements
+  // are still incomplete: measured, the dense 10⁵ star then fails ("has no end") and so does the 10⁵
+  // polygon plate (a branch arriving at a node that lacks its pair).
   void run() {
     startNodes();
     while (!jobs.empty() && error.empty()) {
