@@ -79,6 +79,8 @@ struct Tracer {
   HugeVector<int> tested;  // tested[g] == the number of the trace that last solved for element g
   HugeVector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
   std::vector<int> inward;  // searchPiece: the elements in a piece's end disc
+  Vec2 inward_centre{0.0};   // and that disc
+  double inward_radius = -1.0;
   std::vector<std::pair<double, int>> pending;  // searchPiece: those not solved yet, by squared distance
   int trace_count = 0;
   HugeVector<Node> nodes;
@@ -411,15 +413,24 @@ struct Tracer {
     return true;
   }
 
+  // The elements at x (distance r) and a, b and c, counter-clockwise about x. Where the last end disc
+  // searched (inward) holds the disc of radius r + extra() about x, beyond which none is at x, its
+  // elements are those looked at instead of the grid's about x again (the end of a branch is usually
+  // where its last piece ended, computed again to rounding).
   NodeElements aroundPoint(Vec2 x, double r, int a, int b, int c) const {
     std::vector<Foot>& feet = around_feet;
     feet.clear();
-    index.queryDisc(x, r + near(), [&](int e) {
+    auto look = [&](int e) {
       if (e == a || e == b || e == c || (atDistance(e, x, r, extra(), extra()) && onLocus(e, x, {a, b, c}))) {
         feet.push_back(footOf(e, x));
       }
       return true;
-    });
+    };
+    if (distance(x, inward_centre) + r + extra() <= inward_radius) {
+      for (int e : inward) look(e);
+    } else {
+      index.queryDisc(x, r + near(), look);
+    }
     for (int e : {a, b, c}) {
       if (e >= 0 && std::none_of(feet.begin(), feet.end(), [&](const Foot& f) { return f.e == e; })) {
         feet.push_back(footOf(e, x));
@@ -558,6 +569,8 @@ struct Tracer {
       pending.clear();
       const Vec2 pe = b.curve.at(tb);
       const double radius = std::max(b.r(b.curve, tb), 0.0) + near();
+      inward_centre = pe;
+      inward_radius = radius;
       index.queryDisc(pe, radius, [&](int g) {
         const double d2 = squaredDistance(g, pe);
         if (d2 > radius * radius) return true;
