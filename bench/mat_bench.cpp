@@ -86,6 +86,18 @@ struct Cell {
     const size_t k = t.size();
     return k == 0 ? 0.0 : k % 2 ? t[k / 2] : 0.5 * (t[k / 2 - 1] + t[k / 2]);
   }
+  // The median over the runs of this one's time over `other`'s in the same round. The two run one after
+  // the other, so the ratio of a round is taken in one state of the shared machine, whose speed drifts
+  // over minutes (measured in one sweep: CGAL's five runs of one input 11.6 to 19.1 s).
+  double pairedRatio(const Cell& other) const {
+    std::vector<double> q;
+    for (size_t k = 0; k < runs.size() && k < other.runs.size(); ++k) {
+      if (other.runs[k].seconds > 0) q.push_back(runs[k].seconds / other.runs[k].seconds);
+    }
+    std::sort(q.begin(), q.end());
+    const size_t k = q.size();
+    return k == 0 ? 0.0 : k % 2 ? q[k / 2] : 0.5 * (q[k / 2 - 1] + q[k / 2]);
+  }
   // The largest peak over the runs, above the resident set at the algorithm's start.
   double extraMb() const {
     double m = 0;
@@ -213,34 +225,42 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
      << "\n";
   os << "- ours = `computeMedialAxis` (default parameters, everything included); Boost = "
         "`construct_voronoi` only; CGAL = `insert_segments` only\n";
+  os << "- R = ours/Boost: the ratio of the medians; R paired: the median of the rounds' ratios (ours and "
+        "Boost run one after the other in each round, so that each ratio is taken in one state of the "
+        "machine, whose speed drifts over minutes)\n";
   os << "- peak MB: the largest rise of the resident set above its level at the algorithm's start "
         "(input excluded), over the runs\n\n";
   std::vector<std::string> notes;
   for (Family f : families) {
     os << "## " << familyTitle(f) << "\n\n";
-    os << "| n | segments | ours s | Boost s | CGAL s | R = ours/Boost | ours ns/(n log₂ n) | peak MB ours / "
-          "Boost / "
-          "CGAL |\n";
-    os << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-    double lo = 1e300, hi = 0, worst_r = 0;
+    os << "| n | segments | ours s | Boost s | CGAL s | R = ours/Boost | R paired | ours ns/(n log₂ n) | peak MB "
+          "ours / Boost / CGAL |\n";
+    os << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    double lo = 1e300, hi = 0, worst_r = 0, worst_paired = 0;
     int measured = 0;
     for (const Row& r : rows) {
       if (r.family != f) continue;
       const Cell &ours = r.cell(Algorithm::Ours), &boost = r.cell(Algorithm::Boost),
                  &cgal = r.cell(Algorithm::Cgal);
-      std::string ratio, per;
-      if (ours.ok() && boost.ok() && boost.median() > 0) ratio = fmt("%.2f", ours.median() / boost.median());
+      std::string ratio, paired, per;
+      if (ours.ok() && boost.ok() && boost.median() > 0) {
+        ratio = fmt("%.2f", ours.median() / boost.median());
+        paired = fmt("%.2f", ours.pairedRatio(boost));
+      }
       if (ours.ok()) {
         const double ns = ours.median() * 1e9 / nlogn(r.elements);
         per = fmt("%.1f", ns);
         if (r.n >= 10000) {
           lo = std::min(lo, ns), hi = std::max(hi, ns), ++measured;
-          if (boost.ok()) worst_r = std::max(worst_r, ours.median() / boost.median());
+          if (boost.ok()) {
+            worst_r = std::max(worst_r, ours.median() / boost.median());
+            worst_paired = std::max(worst_paired, ours.pairedRatio(boost));
+          }
         }
       }
       auto mb = [](const Cell& c) { return c.ok() ? fmt("%.1f", c.extraMb()) : std::string("–"); };
       os << "| " << r.elements << " | " << r.segments << " | " << timeCell(ours) << " | " << timeCell(boost)
-         << " | " << timeCell(cgal) << " | " << ratio << " | " << per << " | " << mb(ours) << " / "
+         << " | " << timeCell(cgal) << " | " << ratio << " | " << paired << " | " << per << " | " << mb(ours) << " / "
          << mb(boost) << " / " << mb(cgal) << " |\n";
       for (Algorithm a : kAlgorithms) {
         const Cell& c = r.cell(a);
@@ -262,7 +282,7 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
     if (measured >= 2) {
       os << "\nFrom n = 10⁴ up: ours ns/(n log₂ n) between " << fmt("%.1f", lo) << " and " << fmt("%.1f", hi)
          << " (±" << fmt("%.0f", 100 * (hi - lo) / (hi + lo)) << " % about the middle)";
-      if (worst_r > 0) os << ", largest R " << fmt("%.2f", worst_r);
+      if (worst_r > 0) os << ", largest R " << fmt("%.2f", worst_r) << " (paired " << fmt("%.2f", worst_paired) << ")";
       os << ".\n";
     }
     os << "\n";
@@ -332,7 +352,10 @@ nlohmann::ordered_json toJson(const std::vector<Row>& rows, const Machine& m, co
       row[algorithmName(a)] = cj;
     }
     const Cell &ours = r.cell(Algorithm::Ours), &boost = r.cell(Algorithm::Boost);
-    if (ours.ok() && boost.ok()) row["R"] = ours.median() / boost.median();
+    if (ours.ok() && boost.ok()) {
+      row["R"] = ours.median() / boost.median();
+      row["R_paired"] = ours.pairedRatio(boost);
+    }
     results.push_back(row);
   }
   return j;
