@@ -78,8 +78,8 @@ struct Tracer {
   bool hasHoles() const { return hole_point.size() > 1; }
   HugeVector<int> tested;  // tested[g] == the number of the trace that last solved for element g
   HugeVector<int> walked;  // walked[g] == the number of the trace that last reached g in its search
-  std::vector<int> inward;  // searchPiece: the elements in a piece's end disc
-  Vec2 inward_centre{0.0};   // and that disc
+  std::vector<int> inward;  // searchPiece: the elements in a piece's end disc but the branch's two
+  Vec2 inward_centre{0.0};   // and that disc (of the branch being traced: radius < 0 before any)
   double inward_radius = -1.0;
   std::vector<std::pair<double, int>> pending;  // searchPiece: those not solved yet, by squared distance
   int trace_count = 0;
@@ -962,6 +962,7 @@ struct Tracer {
     // end is usually the end, and the search jumps to it when its disc is no wider than twice the
     // current one (a far end of a large disc would have every element in it solved).
     ++trace_count;
+    inward_radius = -1.0;  // aroundPoint: no end disc of this branch searched yet
     auto solveOnce = [&](int g) {
       if (g >= 0 && tested[g] != trace_count) {
         tested[g] = trace_count;
