@@ -79,12 +79,15 @@ struct Cell {
   std::vector<Outcome> runs;
 
   bool ok() const { return ran && status == Outcome::Status::Ok && !runs.empty(); }
-  double median() const {
-    std::vector<double> t;
-    for (const auto& r : runs) t.push_back(r.seconds);
+  static double medianOf(std::vector<double> t) {
     std::sort(t.begin(), t.end());
     const size_t k = t.size();
     return k == 0 ? 0.0 : k % 2 ? t[k / 2] : 0.5 * (t[k / 2 - 1] + t[k / 2]);
+  }
+  double median() const {
+    std::vector<double> t;
+    for (const auto& r : runs) t.push_back(r.seconds);
+    return medianOf(std::move(t));
   }
   // The median over the runs of this one's time over `other`'s in the same round. The two run one after
   // the other, so the ratio of a round is taken in one state of the shared machine, whose speed drifts
@@ -94,9 +97,7 @@ struct Cell {
     for (size_t k = 0; k < runs.size() && k < other.runs.size(); ++k) {
       if (other.runs[k].seconds > 0) q.push_back(runs[k].seconds / other.runs[k].seconds);
     }
-    std::sort(q.begin(), q.end());
-    const size_t k = q.size();
-    return k == 0 ? 0.0 : k % 2 ? q[k / 2] : 0.5 * (q[k / 2 - 1] + q[k / 2]);
+    return medianOf(std::move(q));
   }
   // The largest peak over the runs, above the resident set at the algorithm's start.
   double extraMb() const {

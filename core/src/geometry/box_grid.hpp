@@ -56,11 +56,9 @@ class BoxGrid {
 
   /// Ends insertion; the queries below need it. Lays the cells out contiguously (a counting sort).
   void finish() {
-    offsets_.reserve(static_cast<size_t>(nx_ * ny_) + 1);
     offsets_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
     for (const auto& [cell, id] : entries_) ++offsets_[cell + 1];
     for (size_t c = 1; c < offsets_.size(); ++c) offsets_[c] += offsets_[c - 1];
-    ids_.reserve(entries_.size());
     ids_.resize(entries_.size());
     HugeVector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (const auto& [cell, id] : entries_) ids_[fill[cell]++] = id;
