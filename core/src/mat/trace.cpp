@@ -583,7 +583,7 @@ struct Tracer {
       // Many elements are popped from a heap, not sorted: an overshooting disc can take in hundreds
       // of a nearly co-circular rim, and the first one solved usually cuts the piece (measured on a
       // star of 10⁵ spikes about such a core: 9.0 M elements pending in discs of more than 64, 2,313
-      // solved). A few are sorted, as most of them are solved (a heap for all cost the plates 1 to 2 %
+      // solved). A few are sorted, as most of them are solved (a heap for all cost the plates 0.7 to 2 %
       // more instructions).
       const bool crowded = pending.size() > 8;
       auto deeper = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a > b; };
