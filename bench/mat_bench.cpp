@@ -234,7 +234,8 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
   std::vector<std::string> notes;
   for (Family f : families) {
     os << "## " << familyTitle(f) << "\n\n";
-    os << "| n | segments | ours s | Boost s | CGAL s | R = ours/Boost | R paired | ours ns/(n log₂ n) | peak MB "
+    os << "| n | segments | ours s | Boost s | CGAL s | R = ours/Boost | R paired | ours ns/(n log₂ n) | "
+          "peak MB "
           "ours / Boost / CGAL |\n";
     os << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     double lo = 1e300, hi = 0, worst_r = 0, worst_paired = 0;
@@ -261,8 +262,8 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
       }
       auto mb = [](const Cell& c) { return c.ok() ? fmt("%.1f", c.extraMb()) : std::string("–"); };
       os << "| " << r.elements << " | " << r.segments << " | " << timeCell(ours) << " | " << timeCell(boost)
-         << " | " << timeCell(cgal) << " | " << ratio << " | " << paired << " | " << per << " | " << mb(ours) << " / "
-         << mb(boost) << " / " << mb(cgal) << " |\n";
+         << " | " << timeCell(cgal) << " | " << ratio << " | " << paired << " | " << per << " | " << mb(ours)
+         << " / " << mb(boost) << " / " << mb(cgal) << " |\n";
       for (Algorithm a : kAlgorithms) {
         const Cell& c = r.cell(a);
         const std::string where = std::string(algorithmName(a)) + ", " + familyName(f) +
@@ -283,7 +284,8 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
     if (measured >= 2) {
       os << "\nFrom n = 10⁴ up: ours ns/(n log₂ n) between " << fmt("%.1f", lo) << " and " << fmt("%.1f", hi)
          << " (±" << fmt("%.0f", 100 * (hi - lo) / (hi + lo)) << " % about the middle)";
-      if (worst_r > 0) os << ", largest R " << fmt("%.2f", worst_r) << " (paired " << fmt("%.2f", worst_paired) << ")";
+      if (worst_r > 0)
+        os << ", largest R " << fmt("%.2f", worst_r) << " (paired " << fmt("%.2f", worst_paired) << ")";
       os << ".\n";
     }
     os << "\n";

@@ -40,7 +40,8 @@ TEST_CASE("huge pages: a vector grows from small blocks into aligned large ones 
 
 TEST_CASE("huge pages: a block just under and just over the threshold, and one of a few bytes") {
   HugeAllocator<char> a;
-  for (const size_t n : {size_t{1}, kHugePage / 2 - 1, kHugePage / 2, kHugePage, kHugePage + 1, 3 * kHugePage - 7}) {
+  for (const size_t n :
+       {size_t{1}, kHugePage / 2 - 1, kHugePage / 2, kHugePage, kHugePage + 1, 3 * kHugePage - 7}) {
     char* p = a.allocate(n);
     REQUIRE(p != nullptr);
     p[n - 1] = 2;  // the last byte is writable
