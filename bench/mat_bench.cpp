@@ -117,6 +117,12 @@ struct Row {
   Cell cells[3];
   Cell& cell(Algorithm a) { return cells[static_cast<int>(a)]; }
   const Cell& cell(Algorithm a) const { return cells[static_cast<int>(a)]; }
+  // R (ours / Boost, the ratio of the medians) and R paired, where both ran; else 0 and 0.
+  std::pair<double, double> ratios() const {
+    const Cell &ours = cell(Algorithm::Ours), &boost = cell(Algorithm::Boost);
+    if (!ours.ok() || !boost.ok() || !(boost.median() > 0)) return {0.0, 0.0};
+    return {ours.median() / boost.median(), ours.pairedRatio(boost)};
+  }
 };
 
 std::string readFirst(const char* path, const std::string& key) {
@@ -235,8 +241,7 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
   for (Family f : families) {
     os << "## " << familyTitle(f) << "\n\n";
     os << "| n | segments | ours s | Boost s | CGAL s | R = ours/Boost | R paired | ours ns/(n log₂ n) | "
-          "peak MB "
-          "ours / Boost / CGAL |\n";
+          "peak MB ours / Boost / CGAL |\n";
     os << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     double lo = 1e300, hi = 0, worst_r = 0, worst_paired = 0;
     int measured = 0;
@@ -244,20 +249,15 @@ std::string markdown(const std::vector<Row>& rows, const std::vector<Family>& fa
       if (r.family != f) continue;
       const Cell &ours = r.cell(Algorithm::Ours), &boost = r.cell(Algorithm::Boost),
                  &cgal = r.cell(Algorithm::Cgal);
+      const auto [rm, rp] = r.ratios();
       std::string ratio, paired, per;
-      if (ours.ok() && boost.ok() && boost.median() > 0) {
-        ratio = fmt("%.2f", ours.median() / boost.median());
-        paired = fmt("%.2f", ours.pairedRatio(boost));
-      }
+      if (rm > 0) ratio = fmt("%.2f", rm), paired = fmt("%.2f", rp);
       if (ours.ok()) {
         const double ns = ours.median() * 1e9 / nlogn(r.elements);
         per = fmt("%.1f", ns);
         if (r.n >= 10000) {
           lo = std::min(lo, ns), hi = std::max(hi, ns), ++measured;
-          if (boost.ok()) {
-            worst_r = std::max(worst_r, ours.median() / boost.median());
-            worst_paired = std::max(worst_paired, ours.pairedRatio(boost));
-          }
+          worst_r = std::max(worst_r, rm), worst_paired = std::max(worst_paired, rp);
         }
       }
       auto mb = [](const Cell& c) { return c.ok() ? fmt("%.1f", c.extraMb()) : std::string("–"); };
@@ -354,10 +354,9 @@ nlohmann::ordered_json toJson(const std::vector<Row>& rows, const Machine& m, co
       }
       row[algorithmName(a)] = cj;
     }
-    const Cell &ours = r.cell(Algorithm::Ours), &boost = r.cell(Algorithm::Boost);
-    if (ours.ok() && boost.ok()) {
-      row["R"] = ours.median() / boost.median();
-      row["R_paired"] = ours.pairedRatio(boost);
+    if (const auto [rm, rp] = r.ratios(); rm > 0) {
+      row["R"] = rm;
+      row["R_paired"] = rp;
     }
     results.push_back(row);
   }

@@ -16,7 +16,7 @@ TEST_CASE("huge pages: a vector grows from small blocks into aligned large ones 
     const auto* before = v.data();
     v.push_back(i * 2654435761u);
     if (v.data() == before) continue;
-    const bool large = v.capacity() * sizeof(uint32_t) >= kHugePage / 2;
+    const bool large = v.capacity() * sizeof(uint32_t) >= kLargeBlock;
     if (large) CHECK(reinterpret_cast<uintptr_t>(v.data()) % kHugePage == 0);
     saw_small |= !large;
     saw_large |= large;
@@ -41,13 +41,13 @@ TEST_CASE("huge pages: a vector grows from small blocks into aligned large ones 
 TEST_CASE("huge pages: a block just under and just over the threshold, and one of a few bytes") {
   HugeAllocator<char> a;
   for (const size_t n :
-       {size_t{1}, kHugePage / 2 - 1, kHugePage / 2, kHugePage, kHugePage + 1, 3 * kHugePage - 7}) {
+       {size_t{1}, kLargeBlock - 1, kLargeBlock, kHugePage, kHugePage + 1, 3 * kHugePage - 7}) {
     char* p = a.allocate(n);
     REQUIRE(p != nullptr);
     p[n - 1] = 2;  // the last byte is writable
     p[0] = 1;
     CHECK(p[n - 1] == (n == 1 ? 1 : 2));
-    if (n >= kHugePage / 2) CHECK(reinterpret_cast<uintptr_t>(p) % kHugePage == 0);
+    if (n >= kLargeBlock) CHECK(reinterpret_cast<uintptr_t>(p) % kHugePage == 0);
     a.deallocate(p, n);
   }
 }

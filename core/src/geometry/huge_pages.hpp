@@ -21,14 +21,19 @@
 namespace matmesh {
 
 constexpr size_t kHugePage = size_t{2} << 20;
+/// The size from which a block is worth huge pages of its own (reserveHuge, HugeAllocator).
+constexpr size_t kLargeBlock = kHugePage / 2;
+/// x rounded down and up to a multiple of kHugePage.
+constexpr uintptr_t hugeFloor(uintptr_t x) { return x & ~(kHugePage - 1); }
+constexpr uintptr_t hugeCeil(uintptr_t x) { return hugeFloor(x + kHugePage - 1); }
 
 /// Asks for huge pages over the whole 2 MiB pages within [p, p + bytes) not touched yet (pages already
 /// in use keep theirs). Small blocks are left alone.
 inline void adviseHugePages(const void* p, size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   if (bytes < 2 * kHugePage) return;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHugePage - 1);
+  const uintptr_t begin = hugeCeil(reinterpret_cast<uintptr_t>(p));
+  const uintptr_t end = hugeFloor(reinterpret_cast<uintptr_t>(p) + bytes);
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #else
   (void)p;
@@ -44,18 +49,18 @@ inline void adviseHugePages(const void* p, size_t bytes) {
 /// touched. A block from the heap gets the 2 MiB pages wholly inside it.
 template <class T> void reserveHuge(std::vector<T>& v, size_t n) {
   constexpr size_t kHeader = 32;  // glibc: a block mapped in m bytes holds m - 32 (two size words, rounding)
-  if (n * sizeof(T) < kHugePage / 2 || n <= v.capacity()) {
+  if (n * sizeof(T) < kLargeBlock || n <= v.capacity()) {
     v.reserve(n);
     adviseHugePages(v.data(), v.capacity() * sizeof(T));
     return;
   }
-  const size_t pages = (n * sizeof(T) + kHeader + kHugePage - 1) / kHugePage;
+  const size_t pages = hugeCeil(n * sizeof(T) + kHeader) / kHugePage;
   v.reserve((pages * kHugePage - kHeader) / sizeof(T));
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
 #ifndef MADV_COLLAPSE
   constexpr int MADV_COLLAPSE = 25;
 #endif
-  const uintptr_t a = reinterpret_cast<uintptr_t>(v.data()), base = a & ~(kHugePage - 1);
+  const uintptr_t a = reinterpret_cast<uintptr_t>(v.data()), base = hugeFloor(a);
   if (a - base > 2 * kHeader) return adviseHugePages(v.data(), v.capacity() * sizeof(T));
   madvise(reinterpret_cast<void*>(base), pages * kHugePage, MADV_HUGEPAGE);
   madvise(reinterpret_cast<void*>(base), kHugePage, MADV_COLLAPSE);
@@ -77,17 +82,17 @@ template <class T> struct HugeAllocator {
   HugeAllocator() = default;
   template <class U> HugeAllocator(const HugeAllocator<U>&) {}
 
-  static size_t mapped(size_t n) { return (n * sizeof(T) + kHugePage - 1) & ~(kHugePage - 1); }
-  static bool large(size_t n) { return n * sizeof(T) >= kHugePage / 2; }
+  static size_t mapped(size_t n) { return hugeCeil(n * sizeof(T)); }
+  static bool large(size_t n) { return n * sizeof(T) >= kLargeBlock; }
 
   T* allocate(size_t n) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (large(n)) {
-      // One page more than needed, then the unaligned head and the tail cut off.
+      // One 2 MiB page more than needed, then the unaligned head and the rest of the tail cut off.
       const size_t size = mapped(n);
       void* p = mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       if (p == MAP_FAILED) throw std::bad_alloc();
-      const uintptr_t a = reinterpret_cast<uintptr_t>(p), begin = (a + kHugePage - 1) & ~(kHugePage - 1);
+      const uintptr_t a = reinterpret_cast<uintptr_t>(p), begin = hugeCeil(a);
       if (begin > a) munmap(p, begin - a);
       munmap(reinterpret_cast<void*>(begin + size), a + kHugePage - begin);
       madvise(reinterpret_cast<void*>(begin), size, MADV_HUGEPAGE);
