@@ -94,8 +94,8 @@ TEST_CASE("mat io: the 2 x 1 rectangle's document matches its medial axis and th
     CHECK(p["x"].get<double>() == q.position.x);
     CHECK(p["y"].get<double>() == q.position.y);
     CHECK(p["h"].get<double>() == q.h);
-    CHECK(p["elements"].get<std::vector<int>>() == q.elements);
-    CHECK(p["branches"].get<std::vector<int>>() == q.branches);
+    CHECK(p["elements"].get<std::vector<int>>() == std::vector<int>(q.elements.begin(), q.elements.end()));
+    CHECK(p["branches"].get<std::vector<int>>() == std::vector<int>(q.branches.begin(), q.branches.end()));
     (p["kind"] == "convex_vertex" ? corners : inner).push_back(p);
   }
   REQUIRE(corners.size() == 4);

@@ -51,7 +51,7 @@ void describe(const Element& e, const PickId& id) {
   ImGui::Text("length   %.6g", length(e));
 }
 
-std::string ids(const std::vector<int>& v) {
+std::string ids(const SmallInts& v) {
   std::string out;
   for (size_t i = 0; i < v.size(); ++i) {
     if (i) out += ' ';
@@ -60,7 +60,7 @@ std::string ids(const std::vector<int>& v) {
   return out;
 }
 
-void describeElements(const MedialAxis& m, const std::vector<int>& elements) {
+void describeElements(const MedialAxis& m, const SmallInts& elements) {
   for (int e : elements) {
     const MatElement& el = m.elements[size_t(e)];
     static const char* kinds[] = {"line", "arc", "reflex vertex"};

@@ -20,11 +20,16 @@
 
 #include <matmesh/shape.hpp>
 
+#include <boost/container/small_vector.hpp>
+
 #include <iosfwd>
 #include <string>
 #include <vector>
 
 namespace matmesh {
+
+/// A short list of indices, the first four inline (a std::vector-like container).
+using SmallInts = boost::container::small_vector<int, 4>;
 
 /// Parameters of the MAT stage, with their defaults.
 struct MatParams {
@@ -138,8 +143,10 @@ struct BranchPoint {
   Kind kind = Kind::Intermediate;
   Vec2 position;
   double h = 0.0;             // the radius function at the point = the offset distance of the event
-  std::vector<int> elements;  // MAT elements at distance h, ascending
-  std::vector<int> branches;  // incident branches (MA branches and Voronoi edges), ascending
+  // Two to four of each at almost every point: kept inline (two allocations less per point, which cost
+  // a tenth of assembling the axis of a plate of 10⁵ segments).
+  SmallInts elements;  // MAT elements at distance h, ascending
+  SmallInts branches;  // incident branches (MA branches and Voronoi edges), ascending
   bool operator==(const BranchPoint&) const = default;
 };
 

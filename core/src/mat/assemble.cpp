@@ -21,8 +21,6 @@ double materialAngle(const MatElement& p, const MatElement& q) {
   return kPi - std::atan2(cross(a, b), dot(a, b));
 }
 
-bool adjacent(const std::vector<MatElement>& el, int a, int b) { return el[a].next == b || el[b].next == a; }
-
 // Whether node n lies in the convex hull of its feet on its elements: the directions to them leave no
 // angular gap wider than π. A convex arc centred at the node has all its points as feet. `angles` is
 // scratch space, reused across nodes.
@@ -88,9 +86,20 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     return bad;
   };
 
+  // The passes below look elements, nodes and branches up at random, and those are 88, 72 and 144
+  // bytes each: what they need is copied into dense arrays first (on a plate of 10⁵ segments the
+  // lookups missed the cache on most accesses, a third of assembling).
+  const int ne = static_cast<int>(el.size());
+  HugeVector<int> next(ne);
+  HugeVector<char> reflex(ne);
+  for (int e = 0; e < ne; ++e) {
+    next[e] = el[e].next;
+    reflex[e] = el[e].kind == MatElement::Kind::ReflexVertex;
+  }
+
   // Branch points: one per node; initial ones are added where branches are split.
   reserveHuge(m.branch_points, d.nodes.size() + d.edges.size() / 4);
-  HugeVector<int> convex_ok(d.nodes.size(), 0);
+  HugeVector<char> boundary(d.nodes.size(), 0), convex_ok(d.nodes.size(), 0);
   for (size_t i = 0; i < d.nodes.size(); ++i) {
     const auto& n = d.nodes[i];
     BranchPoint p;
@@ -99,6 +108,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     p.elements.assign(n.elements.begin(), n.elements.end());
     std::sort(p.elements.begin(), p.elements.end());
     if (n.boundary) {
+      boundary[i] = 1;
       const int q = n.elements.front(), e = n.elements.back();
       const bool convex = n.elements.size() == 2 && materialAngle(el[e], el[q]) < kPi - kFlatAngle;
       convex_ok[i] = convex && materialAngle(el[e], el[q]) <= ta + 1e-12;
@@ -111,9 +121,10 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   // from a convex vertex within the threshold angle.
   for (size_t i = 0; i < d.edges.size(); ++i) {
     MaBranch& b = d.edges[i];
-    if (!adjacent(el, d.sides[i].left, d.sides[i].right)) continue;
-    const int node = d.nodes[b.start].boundary ? b.start : b.end;
-    b.voronoi_edge = !(d.nodes[node].boundary && convex_ok[node]);
+    const int a = d.sides[i].left, c = d.sides[i].right;
+    if (next[a] != c && next[c] != a) continue;
+    const int node = boundary[b.start] ? b.start : b.end;
+    b.voronoi_edge = !(boundary[node] && convex_ok[node]);
   }
   // Edges with an interior minimum of r are split there, at an initial branch point each (numbered in
   // edge order); the branches are the edges taken over and spread out in place from the back, each
@@ -170,21 +181,25 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   // of its nearest boundary points (its feet): there a contour vanishes (final: r goes up along no MA
   // branch, a local maximum) or two fronts touch (initial: a saddle). Elsewhere a front element just
   // shrinks to nothing (intermediate), as a convex arc does at its centre, whose feet are the whole
-  // arc. r is quadratic in the parameter at an extremum, so the probe goes 1e-4 into the branch.
+  // arc. r is quadratic in the parameter at an extremum, so the probe goes 1e-4 into the branch. The
+  // branches rising from each point are counted in one pass over the branches.
+  std::vector<int> up(m.branch_points.size(), 0);
+  {
+    std::vector<double> h(m.branch_points.size());
+    for (size_t i = 0; i < h.size(); ++i) h[i] = m.branch_points[i].h;
+    for (const MaBranch& b : m.branches) {
+      if (b.voronoi_edge) continue;
+      auto rises = [&](int p, double s) { return b.radiusAt(s) - h[p] > 1e-13 * std::max(h[p], tol); };
+      up[b.start] += rises(b.start, 1e-4);
+      up[b.end] += rises(b.end, b.end == b.start ? 1e-4 : 1 - 1e-4);  // a loop: from its start twice
+    }
+  }
   std::vector<double> angles;
   for (size_t i = 0; i < d.nodes.size(); ++i) {
-    if (d.nodes[i].boundary) continue;
-    auto& p = m.branch_points[i];
-    int up = 0;
-    for (int bi : p.branches) {
-      const MaBranch& b = m.branches[bi];
-      if (b.voronoi_edge) continue;
-      const double s = b.start == static_cast<int>(i) ? 1e-4 : 1 - 1e-4;
-      up += b.radiusAt(s) - p.h > 1e-13 * std::max(p.h, tol);
-    }
-    p.kind = !amidFeet(el, d.nodes[i], tol, angles) ? BranchPoint::Kind::Intermediate
-             : up == 0                      ? BranchPoint::Kind::Final
-                                            : BranchPoint::Kind::Initial;
+    if (boundary[i]) continue;
+    m.branch_points[i].kind = !amidFeet(el, d.nodes[i], tol, angles) ? BranchPoint::Kind::Intermediate
+                              : up[i] == 0                           ? BranchPoint::Kind::Final
+                                                                     : BranchPoint::Kind::Initial;
   }
 
   // Offset stages: the distinct h of initial, intermediate and final branch points.
@@ -202,7 +217,6 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   }
 
   // Half-edges: every region's own element, then both sides of every branch, linked at the points.
-  const int ne = static_cast<int>(el.size());
   HugeVector<int> start_node(ne, -1), end_node(ne, -1);
   for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
     const auto& n = d.nodes[i];
@@ -244,7 +258,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   // A reflex vertex's own half-edge has zero length: its region arrives at the vertex along one normal,
   // runs along it, and leaves along the other; it is linked after the others.
   auto zeroLength = [&](const HalfEdge& h) {
-    return h.kind == HalfEdge::Kind::Element && el[h.index].kind == MatElement::Kind::ReflexVertex;
+    return h.kind == HalfEdge::Kind::Element && reflex[h.index];
   };
   // The half-edges leaving each branch point (a few per point), looked up by region.
   const int nh = static_cast<int>(m.half_edges.size());
@@ -281,8 +295,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   for (int i = 0; i < static_cast<int>(m.half_edges.size()); ++i) {
     auto& h = m.half_edges[i];
     if (zeroLength(h)) continue;
-    if (h.kind == HalfEdge::Kind::Branch && el[h.region].kind == MatElement::Kind::ReflexVertex &&
-        h.target == start_node[h.region]) {
+    if (h.kind == HalfEdge::Kind::Branch && reflex[h.region] && h.target == start_node[h.region]) {
       const int z = m.regions[h.region].half_edge;
       h.next = z;
       m.half_edges[z].prev = i;

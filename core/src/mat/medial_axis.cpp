@@ -6,10 +6,12 @@
 #include "../geometry/huge_pages.hpp"
 #include "diagram.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <ostream>
 #include <sstream>
+#include <vector>
 
 namespace matmesh {
 namespace {
@@ -227,6 +229,10 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
       fail("element " + std::to_string(i) + ": does not start where its predecessor ends");
     }
   }
+  // The branches' end points, dense: looked up from the points at random, the branches themselves
+  // (144 bytes each) would miss the cache on most lookups.
+  std::vector<std::array<int, 2>> ends(nb);
+  for (int i = 0; i < nb; ++i) ends[i] = {m.branches[i].start, m.branches[i].end};
   for (int i = 0; i < np; ++i) {
     const auto& p = m.branch_points[i];
     for (int e : p.elements) {
@@ -240,7 +246,7 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
       }
     }
     for (int b : p.branches) {
-      if (!in(b, nb) || (m.branches[b].start != i && m.branches[b].end != i)) {
+      if (!in(b, nb) || (ends[b][0] != i && ends[b][1] != i)) {
         fail("branch point " + std::to_string(i) + ": branch " + std::to_string(b) + " does not end here");
       }
     }
