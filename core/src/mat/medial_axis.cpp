@@ -263,7 +263,14 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
       fail(name() + ": end point indices");
       continue;
     }
+    // Along a straight branch of lines and points, a foot moves linearly along its line (or stays at
+    // its point), and the distances and r are affine in t or roots of monic quadratics: agreeing at
+    // the ends and the middle, they agree between. Other branches get five samples (a foot can go
+    // round an arc and come back).
+    const bool straight = b.curve.kind == MaCurve::Kind::Line && m.elements[b.element_a].kind != MatElement::Kind::Arc &&
+                          m.elements[b.element_b].kind != MatElement::Kind::Arc;
     for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      if (straight && (s == 0.25 || s == 0.75)) continue;
       const Vec2 x = b.pointAt(s);
       const double r = b.radiusAt(s);
       const double da = distanceTo(m.elements[b.element_a], x), db = distanceTo(m.elements[b.element_b], x);

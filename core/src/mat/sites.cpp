@@ -254,6 +254,41 @@ void polish(const Site* s[3], Vec2& x0, double& r0) {
   }
 }
 
+// Roots t of c.dist(o + t d) = r(t) along the line bisector `ab` (o, d unit) of two lines, two points or
+// a point on a line, for a line or point c: linear or quadratic in t, as r is k + s t or, between two
+// points, sqrt(base² + t²). Squaring keeps the roots where c's distance and r have the same sign.
+// -1 where r has another form.
+int alongLine(const Bisector& ab, const Site& c, double tol, double roots[2]) {
+  const Vec2 o = ab.curve.origin, d = ab.curve.direction;
+  const RadiusFunction& rf = ab.r;
+  const double k = rf.constant, s = rf.slope;
+  if (c.kind == Site::Kind::Line) {
+    // n·(o - p) + t n·d = r(t)
+    const double beta = dot(c.n, o - c.p), alpha = dot(c.n, d);
+    if (rf.of == RadiusFunction::Of::T) {
+      if (std::abs(alpha - s) <= 1e-14) return 0;
+      roots[0] = (k - beta) / (alpha - s);
+      return 1;
+    }
+    if (rf.of != RadiusFunction::Of::Hypot || k != 0 || s != 1) return -1;
+    double t[2];
+    const int n = quadraticRoots(alpha * alpha - 1, 2 * alpha * beta, beta * beta - rf.base * rf.base, t);
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+      if (beta + alpha * t[i] >= -tol) roots[kept++] = t[i];
+    }
+    return kept;
+  }
+  if (c.kind != Site::Kind::Point) return -1;
+  // |e + t d|² = r(t)², e = o - q
+  const Vec2 e = o - c.p;
+  if (rf.of == RadiusFunction::Of::T) {
+    return quadraticRoots(1 - s * s, 2 * (dot(e, d) - k * s), dot(e, e) - k * k, roots);
+  }
+  if (rf.of != RadiusFunction::Of::Hypot || k != 0 || s != 1) return -1;
+  return quadraticRoots(0.0, 2 * dot(e, d), dot(e, e) - rf.base * rf.base, roots);
+}
+
 }  // namespace
 
 Site Site::line(Vec2 a, Vec2 b) { return {Kind::Line, a, perpLeft(unit(b - a)), 0.0, 1}; }
@@ -285,7 +320,8 @@ Bisector bisector(const Site& a, const Site& b, double tol) {
   return circleCircle(a, b, tol);
 }
 
-int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::array<Equidistant, 4>& out) {
+int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::array<Equidistant, 4>& out,
+                const Bisector* ab) {
   const Site* s[3] = {&a, &b, &c};
   int count = 0;
   auto accept = [&](Vec2 x, double r) {
@@ -318,6 +354,17 @@ int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::ar
     }
   }
 
+  // Along a line bisector of a and b (no circles: their bisectors are conics but for equal radii),
+  // one equation in its parameter; the points are those of the planes and quadric below.
+  if (ab && ab->curve.kind == MaCurve::Kind::Line && a.kind != Site::Kind::Circle && b.kind != Site::Kind::Circle &&
+      c.kind != Site::Kind::Circle) {
+    double roots[2];
+    const int n = alongLine(*ab, c, tol, roots);
+    if (n >= 0) {
+      for (int k = 0; k < n; ++k) accept(ab->curve.at(roots[k]), ab->r(ab->curve, roots[k]));
+      return count;
+    }
+  }
   const Vec2 o = (a.p + b.p + c.p) / 3.0;
   Lin lin[3];
   int nlin = 0;

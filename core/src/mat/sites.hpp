@@ -77,7 +77,10 @@ struct Equidistant {
 /// none when the three curves have no such point, or infinitely many (rank-deficient). `tol` is an
 /// absolute length. Where a point site lies on a line or circle site (an element's end point), the
 /// pair's equidistant set is the normal there, and the solver uses that normal instead of the
-/// singular quadric.
-int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::array<Equidistant, 4>& out);
+/// singular quadric. `ab`, when given, is the bisector of a and b (as `bisector` gives it, or the angle
+/// bisector from their common vertex); where it is a line and no site a circle, the points are found
+/// along it, a linear or quadratic equation in its parameter (a fifth of the cost of the planes).
+int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::array<Equidistant, 4>& out,
+                const Bisector* ab = nullptr);
 
 }  // namespace matmesh::mat

@@ -91,10 +91,15 @@ struct Tracer {
   HugeVector<mat::EdgeSides> sides;  // of edges[i]
   // Nodes by position: cells of side 8 near(), so that the nodes within near() of a point lie in its
   // own cell or, near a cell's side, in up to 2 × 2 cells. Cells are hashed into `buckets` (a power of
-  // two, about four per element), each the head of a chain of nodes through `next_in_cell`; cells
-  // sharing a bucket share its chain, which positions tell apart.
+  // two, about four per element), each the head of a chain of nodes through `in_cell`, which holds
+  // each node's position beside the link (the nodes themselves are 72 bytes, one cache miss each
+  // along the chain); cells sharing a bucket share its chain, which positions tell apart.
   HugeVector<int> buckets;
-  HugeVector<int> next_in_cell;
+  struct CellLink {
+    Vec2 x;
+    int next;
+  };
+  HugeVector<CellLink> in_cell;
   double cell = 1.0;
   // A branch to trace: between elements `right` and `left` of the node (counter-clockwise), looked up
   // again when the job runs, as merging may have re-ordered the node's elements.
@@ -125,7 +130,7 @@ struct Tracer {
     attached.reserve(3 * elements.size());
     folded_into.reserve(3 * elements.size());
     links.reserve(8 * elements.size());
-    next_in_cell.reserve(3 * elements.size());
+    in_cell.reserve(3 * elements.size());
     reserveHuge(edges, 4 * elements.size());  // handed to the MedialAxis as its branches
     sides.reserve(4 * elements.size());
     size_t bucket_count = 64;
@@ -206,8 +211,8 @@ struct Tracer {
     const long long j1 = static_cast<long long>(std::floor((x.y + near()) / cell));
     for (long long i = i0; i <= i1; ++i) {
       for (long long j = j0; j <= j1; ++j) {
-        for (int n = buckets[bucket(i, j)]; n >= 0; n = next_in_cell[n]) {
-          if (n != except && folded_into[n] < 0 && distance(nodes[n].x, x) <= near()) return n;
+        for (int n = buckets[bucket(i, j)]; n >= 0; n = in_cell[n].next) {
+          if (distance(in_cell[n].x, x) <= near() && n != except && folded_into[n] < 0) return n;
         }
       }
     }
@@ -220,7 +225,7 @@ struct Tracer {
     const long long i = static_cast<long long>(std::floor(n.x.x / cell));
     const long long j = static_cast<long long>(std::floor(n.x.y / cell));
     int& head = buckets[bucket(i, j)];
-    next_in_cell.push_back(head);
+    in_cell.push_back({n.x, head});
     head = id;
     for (int e : n.elements) link(e, id);
     attached.emplace_back(n.elements.size(), 0);
@@ -917,7 +922,7 @@ struct Tracer {
       // the solves pair that site with the joint point, which stands in for the other.
       const Site& first = flat ? mat::touchingSite(sites[right], sites[left]) : sites[right];
       const Site other = flat ? Site::point(joint) : sites[left];
-      int m = mat::equidistant(first, other, sites[g], tol, sol);
+      int m = mat::equidistant(first, other, sites[g], tol, sol, &bis);
       for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g, true);
       if (el[g].kind == MatElement::Kind::ReflexVertex) return;
       // Its end points, where they are not reflex vertices (elements of their own).
@@ -925,7 +930,7 @@ struct Tracer {
         const bool reflex_start = el[el[g].prev].kind == MatElement::Kind::ReflexVertex && w == el[g].start;
         const bool reflex_end = el[el[g].next].kind == MatElement::Kind::ReflexVertex && w == el[g].end;
         if (reflex_start || reflex_end) continue;
-        m = mat::equidistant(first, other, Site::point(w), tol, sol);
+        m = mat::equidistant(first, other, Site::point(w), tol, sol, &bis);
         for (int i = 0; i < m; ++i) consider(sol[i].x, sol[i].r, g, false);
       }
     };
