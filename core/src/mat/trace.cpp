@@ -891,10 +891,17 @@ struct Tracer {
         // itself only, its foot on it as strictly as aroundPoint takes it (an element whose nearest
         // point is a vertex of the node's is not at the node).
         if (g >= 0 && !n.boundary && !own() && atDistance(g, x0, n.r, 2 * near(), extra()) &&
-            onLocus(g, x0, {right, left}) && equidistant() && std::find(joins.begin(), joins.end(), g) == joins.end()) {
-          joins.push_back(g);
+            onLocus(g, x0, {right, left})) {
+          if (equidistant() && std::find(joins.begin(), joins.end(), g) == joins.end()) joins.push_back(g);
+          return;
         }
-        return;
+        // Not at the start but as itself just ahead, less than near() on: the branch ends there. A
+        // nearly flat reflex vertex's region is a wedge narrower than near() so close to it, and a
+        // branch from the normal of one of its lines crosses it to the other's in a few 1e-9 (the
+        // other line's nearest point to the start is the vertex, so it is not at the start): dropped,
+        // the branch ran on through that line's region (found tracing depth first, on a star).
+        const bool ahead = bis.curve.kind == MaCurve::Kind::Line ? s > 0 : s > 0 && s < kPi;
+        if (!(g >= 0 && itself && !n.boundary && !own() && ahead)) return;
       }
       if (!(s > 0) || s > s_max || s >= best) return;
       // Another computed position of the start vertex itself (see reach), unless it is a vertex of
