@@ -89,7 +89,8 @@ const char* jsonName(BranchPoint::Kind k) {
 
 json point(Vec2 p) { return json::array({p.x, p.y}); }
 
-template <class Ids> json shifted(const Ids& ids, int offset) {
+template <class Ids>
+json shifted(const Ids& ids, int offset) {
   json out = json::array();
   for (int i : ids) out.push_back(i + offset);
   return out;

@@ -87,8 +87,8 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   };
 
   // The passes below look elements, nodes and branches up at random, and those are 88, 72 and 144
-  // bytes each: what they need is copied into dense arrays first (on a plate of 10⁵ segments the
-  // lookups missed the cache on most accesses, a third of assembling).
+  // bytes each: what they need is copied into dense arrays first (on the 10⁵ square plate perf put
+  // 37 % of assembling's samples on three such lookups).
   const int ne = static_cast<int>(el.size());
   HugeVector<int> next(ne);
   HugeVector<char> reflex(ne);
@@ -257,9 +257,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   }
   // A reflex vertex's own half-edge has zero length: its region arrives at the vertex along one normal,
   // runs along it, and leaves along the other; it is linked after the others.
-  auto zeroLength = [&](const HalfEdge& h) {
-    return h.kind == HalfEdge::Kind::Element && reflex[h.index];
-  };
+  auto zeroLength = [&](const HalfEdge& h) { return h.kind == HalfEdge::Kind::Element && reflex[h.index]; };
   // The half-edges leaving each branch point (a few per point), looked up by region.
   const int nh = static_cast<int>(m.half_edges.size());
   std::vector<int> first_out(m.branch_points.size() + 1, 0), out_edges(nh);

@@ -267,7 +267,8 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
     // its point), and the distances and r are affine in t or roots of monic quadratics: agreeing at
     // the ends and the middle, they agree between. Other branches get five samples (a foot can go
     // round an arc and come back).
-    const bool straight = b.curve.kind == MaCurve::Kind::Line && m.elements[b.element_a].kind != MatElement::Kind::Arc &&
+    const bool straight = b.curve.kind == MaCurve::Kind::Line &&
+                          m.elements[b.element_a].kind != MatElement::Kind::Arc &&
                           m.elements[b.element_b].kind != MatElement::Kind::Arc;
     for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
       if (straight && (s == 0.25 || s == 0.75)) continue;
