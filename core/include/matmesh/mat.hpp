@@ -144,7 +144,7 @@ struct BranchPoint {
   Vec2 position;
   double h = 0.0;             // the radius function at the point = the offset distance of the event
   // Two to four of each at almost every point: kept inline, two allocations less per point (measured:
-  // 4.9 M fewer instructions for the axis of the 10⁴ square plate, 0.8 % of the whole).
+  // 5.0 M fewer instructions for the axis of the 10⁴ square plate, 0.8 % of the whole).
   SmallInts elements;  // MAT elements at distance h, ascending
   SmallInts branches;  // incident branches (MA branches and Voronoi edges), ascending
   bool operator==(const BranchPoint&) const = default;

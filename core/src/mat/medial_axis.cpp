@@ -264,9 +264,9 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
       continue;
     }
     // Along a straight branch of lines and points, a foot moves linearly along its line (or stays at
-    // its point), and the distances and r are affine in t or roots of monic quadratics: agreeing at
-    // the ends and the middle, they agree between. Other branches get five samples (a foot can go
-    // round an arc and come back).
+    // its point), and the squares of the distances and of r are quadratics in t: agreeing at the ends
+    // and the middle, they agree between. Other branches get five samples (a foot can go round an arc
+    // and come back).
     const bool straight = b.curve.kind == MaCurve::Kind::Line &&
                           m.elements[b.element_a].kind != MatElement::Kind::Arc &&
                           m.elements[b.element_b].kind != MatElement::Kind::Arc;

@@ -355,9 +355,10 @@ int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::ar
   }
 
   // Along a line bisector of a and b (no circles: their bisectors are conics but for equal radii),
-  // one equation in its parameter; the points are those of the planes and quadric below.
+  // one equation in its parameter; the points are those of the planes and quadric below. alongLine
+  // declines a circle c.
   if (ab && ab->curve.kind == MaCurve::Kind::Line && a.kind != Site::Kind::Circle &&
-      b.kind != Site::Kind::Circle && c.kind != Site::Kind::Circle) {
+      b.kind != Site::Kind::Circle) {
     double roots[2];
     const int n = alongLine(*ab, c, tol, roots);
     if (n >= 0) {

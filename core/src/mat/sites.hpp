@@ -80,7 +80,7 @@ struct Equidistant {
 /// singular quadric. `ab`, when given, is the bisector of a and b (as `bisector` gives it, or the angle
 /// bisector from their common vertex); where it is a line and no site a circle, the points are found
 /// along it, a linear or quadratic equation in its parameter (measured on the 10⁴ square plate: the
-/// solver's instructions 95.4 M -> 85.1 M).
+/// solver's instructions 95.6 M -> 85.1 M).
 int equidistant(const Site& a, const Site& b, const Site& c, double tol, std::array<Equidistant, 4>& out,
                 const Bisector* ab = nullptr);
 
