@@ -118,7 +118,7 @@ struct Tracer {
     first_link[e] = static_cast<int>(links.size()) - 1;
     ++link_count[e];
   }
-  std::deque<Job> jobs;
+  std::deque<Job> jobs, later;
   std::string error;
 
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
@@ -403,6 +403,8 @@ struct Tracer {
   // difference of their distances over the difference of their gradients (the unit vectors from their
   // nearest points). Two elements meeting at a nearly flat joint differ in distance by almost nothing
   // far off their bisector; elements of a genuinely degenerate vertex come from other directions.
+  // Up to the rounding of the distances: a reflex vertex and the arc leaving it share their nearest
+  // point, computed apart to 1e-13, where the gradients differ by nothing (DejaVuSans U+03C6).
   bool onLocus(int e, Vec2 x, std::initializer_list<int> others) const {
     const Vec2 qe = closestPoint(el[e], x);
     const double de = distance(qe, x);
@@ -413,7 +415,9 @@ struct Tracer {
       const double df = distance(qf, x);
       if (df == 0) continue;
       const double gap = norm((x - qe) / de - (x - qf) / df);
-      if (std::abs(de - df) > near() * gap) return false;
+      const double rounding =
+          16 * std::numeric_limits<double>::epsilon() * (de + std::max(std::abs(x.x), std::abs(x.y)));
+      if (std::abs(de - df) > near() * gap + rounding) return false;
     }
     return true;
   }
@@ -900,8 +904,14 @@ struct Tracer {
         // branch from the normal of one of its lines crosses it to the other's in a few 1e-9 (the
         // other line's nearest point to the start is the vertex, so it is not at the start): dropped,
         // the branch ran on through that line's region (found tracing depth first, on a star).
+        // Closer than near() to the start, it is also taken as an element of the start where it falls
+        // between `right` and `left` there (see joins below), as two positions closer than near() are one
+        // branch point: of two exact vertices 9e-9 apart on the star of 10⁴ segments (where two normals
+        // of a reflex vertex turning by 2.8e-4 cross a parabola), and of a grid of square holes moved by
+        // 1e-10, whose crossings then failed at the first tolerance when traced from inside.
         const bool ahead = bis.curve.kind == MaCurve::Kind::Line ? s > 0 : s > 0 && s < kPi;
         if (!(g >= 0 && itself && !n.boundary && !own() && ahead)) return;
+        if (equidistant() && std::find(joins.begin(), joins.end(), g) == joins.end()) joins.push_back(g);
       }
       if (!(s > 0) || s > s_max || s >= best) return;
       // Another computed position of the start vertex itself (see reach), unless it is a vertex of
@@ -981,9 +991,19 @@ struct Tracer {
         solve(g);
       }
     };
-    for (int g : nodes[from].elements) solveOnce(g);
-    for (int v : {right, left}) {
-      for (int g : {el[v].prev, el[v].next}) solveOnce(g);
+    // A normal traced down to the vertex it leaves from an interior node (r = the distance to the
+    // vertex, falling by the distance travelled): the disc at each point is inside the disc before it,
+    // so all inside the start's, which is empty. Nothing comes nearer on the way, and the branch ends
+    // at the vertex with nothing to solve or search (measured on the 10⁴ square plate: its 20,000
+    // normals, all traced down, 104.5 M -> 30.8 M instructions).
+    const bool down_normal = !n.boundary && std::isfinite(best) && br == 0.0 &&
+                             bis.curve.kind == MaCurve::Kind::Line && bis.r.of == RadiusFunction::Of::T &&
+                             std::abs(bis.r.slope) == 1.0;
+    if (!down_normal) {
+      for (int g : nodes[from].elements) solveOnce(g);
+      for (int v : {right, left}) {
+        for (int g : {el[v].prev, el[v].next}) solveOnce(g);
+      }
     }
     const double min_length = std::min(mean_length, 1e-3 * diag);
     // Pieces grow by half from a short first one: many branches are short next to their radius, and
@@ -1038,7 +1058,7 @@ struct Tracer {
       return flat || (on(right) && on(left));
     };
     int pieces = 0;
-    for (double done = 0.0; done < best && done < s_max; ++pieces) {
+    for (double done = down_normal ? best : 0.0; done < best && done < s_max; ++pieces) {
       // Pieces are at least min_length / 2 long where the curve is finite, or end where a foot leaves:
       // only a numerical fault could make them shrink without end.
       if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
@@ -1191,7 +1211,8 @@ struct Tracer {
     error = os.str();
   }
 
-  // Boundary vertices: one node per vertex of a loop, with the edges that start there.
+  // Boundary vertices: one node per vertex of a loop, with the edges that start there (the normals at
+  // a reflex vertex in `later`, see run).
   void startNodes() {
     for (int i = 0; i < static_cast<int>(el.size()); ++i) {
       const MatElement& p = el[i];
@@ -1211,21 +1232,29 @@ struct Tracer {
       attached[id].back() = 1;  // the outside, from the last element round to the first
       const auto& order = nodes[id].elements;
       for (size_t s = 0; s < order.size(); ++s) {
-        if (!attached[id][s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
+        if (attached[id][s]) continue;
+        const bool normal = el[order[s]].kind == MatElement::Kind::ReflexVertex ||
+                            el[order[(s + 1) % order.size()]].kind == MatElement::Kind::ReflexVertex;
+        (normal ? later : jobs).push_back({id, order[s], order[(s + 1) % order.size()]});
       }
     }
   }
 
-  // First in, first out: the boundary vertices' branches are all traced before any from an interior
-  // node, and a node's own branches after those arriving at it in the meantime have completed its
-  // elements (merge). Depth first instead (last in, first out), branches leave nodes whose elements
-  // are still incomplete: measured, the dense 10⁵ star then fails ("has no end") and so does the 10⁵
-  // polygon plate (a branch arriving at a node that lacks its pair).
+  // First in, first out, a node's own branches after those arriving at it in the meantime have
+  // completed its elements (merge). Depth first instead (last in, first out), branches leave nodes
+  // whose elements are still incomplete: measured, the dense 10⁵ star then fails ("has no end") and so
+  // does the 10⁵ polygon plate (a branch arriving at a node that lacks its pair). The normals at reflex
+  // vertices wait (`later`) until nothing else is left: by then they have been traced down from the
+  // node at their other end (all of them, on the 10⁴ benchmark inputs), which costs no search (see
+  // down_normal), where tracing them up from the vertex searches for that node. Measured on the 10⁴
+  // square plate, whose 20,000 normals are 57 % of its branches: 571.7 M -> 381.1 M instructions in
+  // all (with down_normal); the polygon plate 943.6 M -> 674.5 M, the star 771.4 M -> 598.9 M.
   void run() {
     startNodes();
-    while (!jobs.empty() && error.empty()) {
-      const Job j = jobs.front();
-      jobs.pop_front();
+    while ((!jobs.empty() || !later.empty()) && error.empty()) {
+      auto& q = jobs.empty() ? later : jobs;
+      const Job j = q.front();
+      q.pop_front();
       if (folded_into[j.node] >= 0) continue;
       const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
       if (slot >= 0 && !attached[j.node][slot]) trace(j.node, slot);
