@@ -362,7 +362,7 @@ struct Tracer {
   // sharing a nearest point (a vertex) follow the loop order, as seen from inside the material.
   struct Foot {
     int e;
-    double angle;
+    double angle;  // of q - x: a pseudoAngle
     Vec2 q;
   };
   mutable std::vector<Foot> around_feet;  // aroundPoint's, reused (an allocation per branch point otherwise)
@@ -396,7 +396,17 @@ struct Tracer {
 
   Foot footOf(int e, Vec2 x) const {
     const Vec2 q = closestPoint(el[e], x);
-    return {e, std::atan2(q.y - x.y, q.x - x.x), q};
+    return {e, pseudoAngle(q - x), q};
+  }
+
+  // A stand-in for atan2(v.y, v.x) where only the order of directions matters: in (-2, 2], increasing
+  // with the angle over (-π, π] (0 for the zero vector, as atan2), and a tenth of its cost (atan2 took
+  // 5.6 % of the instructions on the 10⁴ square plate).
+  static double pseudoAngle(Vec2 v) {
+    const double l1 = std::abs(v.x) + std::abs(v.y);
+    if (l1 == 0) return 0.0;
+    const double p = v.x / l1;
+    return v.y < 0 ? p - 1 : 1 - p;
   }
 
   // Whether x lies within near() of the locus where element e is as far as each of `others`: the
@@ -854,11 +864,12 @@ struct Tracer {
         // Two elements sharing their nearest point (a vertex): the branch runs down to it.
         dir = dot(d, qa - x0) >= 0 ? 1 : -1;
       } else {
-        const double aa = std::atan2(qa.y - x0.y, qa.x - x0.x);
-        double sector = std::atan2(qb.y - x0.y, qb.x - x0.x) - aa;
-        if (sector <= 0) sector += 2 * kPi;
-        double ad = std::atan2(d.y, d.x) - aa;
-        if (ad < 0) ad += 2 * kPi;
+        // Pseudo-angles keep the cyclic order of the directions, which is all this needs (a turn is 4).
+        const double aa = pseudoAngle(qa - x0);
+        double sector = pseudoAngle(qb - x0) - aa;
+        if (sector <= 0) sector += 4;
+        double ad = pseudoAngle(d) - aa;
+        if (ad < 0) ad += 4;
         dir = ad < sector ? 1 : -1;
       }
     }
