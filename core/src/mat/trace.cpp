@@ -6,10 +6,11 @@
 // leaves a known branch point on the exact bisector of a and b, and ends at the first point where
 // another element e_n comes as close as a and b (eq. 7 stops holding), which is the equidistant point
 // of (a, b, e_n) (eq. 6a) nearest along the bisector. Tracing starts at the boundary vertices (convex
-// vertices start a bisector, reflex and flat vertices the normals), and every branch point found
-// starts the branches between angularly consecutive elements of the point. Only the interior is
-// traced (Boost.Polygon builds the whole-plane diagram). Why this and not a kinetic wavefront or an
-// incremental whole-plane Voronoi diagram:
+// vertices start a bisector, flat vertices their normal; a reflex vertex's normals are left to the
+// end, by when most have been traced down from the branch points at their other ends), and every
+// branch point found starts the branches between angularly consecutive elements of the point. Only
+// the interior is traced (Boost.Polygon builds the whole-plane diagram). Why this and not a kinetic
+// wavefront or an incremental whole-plane Voronoi diagram:
 //  - simultaneous events (a square's centre, a regular polygon, co-circular points) are no special
 //    case: a branch point is a position, and its elements are all elements at distance h within the
 //    tolerance, so a degree-k point comes out as one point, never perturbed into k-2 close ones;
@@ -1224,6 +1225,7 @@ struct Tracer {
 
   // Boundary vertices: one node per vertex of a loop, with the edges that start there (the normals at
   // a reflex vertex in `later`, see run).
+  static constexpr double kDeferTurn = 1e-2;
   void startNodes() {
     for (int i = 0; i < static_cast<int>(el.size()); ++i) {
       const MatElement& p = el[i];
@@ -1239,14 +1241,18 @@ struct Tracer {
         if (p.next == i) continue;  // a full circle has no vertex
         n.elements = {p.next, i};
       }
+      // A reflex vertex turning by less than kDeferTurn keeps its normals first: its region is a wedge
+      // that thin, and a branch of its two neighbours arriving from inside met it within near() of
+      // where the wedge had to end it (the 10⁶ bent star: a turn of 3.2e-5 between two arcs failed the
+      // first tolerance), where traced up from the vertex it is found as the first thing met.
+      const bool defer =
+          nx.kind == MatElement::Kind::ReflexVertex &&
+          std::abs(mat::turn(mat::unitTangent(p, true), mat::unitTangent(el[nx.next], false))) >= kDeferTurn;
       const int id = addNode(std::move(n));
       attached[id].back() = 1;  // the outside, from the last element round to the first
       const auto& order = nodes[id].elements;
       for (size_t s = 0; s < order.size(); ++s) {
-        if (attached[id][s]) continue;
-        const bool normal = el[order[s]].kind == MatElement::Kind::ReflexVertex ||
-                            el[order[(s + 1) % order.size()]].kind == MatElement::Kind::ReflexVertex;
-        (normal ? later : jobs).push_back({id, order[s], order[(s + 1) % order.size()]});
+        if (!attached[id][s]) (defer ? later : jobs).push_back({id, order[s], order[(s + 1) % order.size()]});
       }
     }
   }
@@ -1255,11 +1261,12 @@ struct Tracer {
   // completed its elements (merge). Depth first instead (last in, first out), branches leave nodes
   // whose elements are still incomplete: measured, the dense 10⁵ star then fails ("has no end") and so
   // does the 10⁵ polygon plate (a branch arriving at a node that lacks its pair). The normals at reflex
-  // vertices wait (`later`) until nothing else is left: by then they have been traced down from the
-  // node at their other end (all of them, on the 10⁴ benchmark inputs), which costs no search (see
-  // down_normal), where tracing them up from the vertex searches for that node. Measured on the 10⁴
-  // square plate, whose 20,000 normals are 57 % of its branches: 571.7 M -> 381.1 M instructions in
-  // all (with down_normal); the polygon plate 943.6 M -> 674.5 M, the star 771.4 M -> 598.9 M.
+  // vertices (but nearly flat ones, see kDeferTurn) wait (`later`) until nothing else is left: by then
+  // they have been traced down from the node at their other end (all of them, on the 10⁴ plates),
+  // which costs no search (see down_normal), where tracing them up from the vertex searches for that
+  // node. Measured on the 10⁴ square plate, whose 20,000 normals are 57 % of its branches: 571.7 M ->
+  // 381.1 M instructions in all (with down_normal); the polygon plate 943.6 M -> 674.5 M, the star
+  // 771.4 M -> 598.9 M (-> 618.1 M with its nearly flat ones traced up, and pseudoAngle).
   void run() {
     startNodes();
     while ((!jobs.empty() || !later.empty()) && error.empty()) {
