@@ -16,10 +16,7 @@ namespace matmesh::mat {
 namespace {
 
 // Material angle at the joint where element p ends and q starts (π: flat; below π: convex).
-double materialAngle(const MatElement& p, const MatElement& q) {
-  const Vec2 a = unitTangent(p, true), b = unitTangent(q, false);
-  return kPi - std::atan2(cross(a, b), dot(a, b));
-}
+double materialAngle(const MatElement& p, const MatElement& q) { return kPi - jointTurn(p, q); }
 
 // Whether node n lies in the convex hull of its feet on its elements: the directions to them leave no
 // angular gap wider than π. A convex arc centred at the node has all its points as feet. `angles` is

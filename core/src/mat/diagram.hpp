@@ -37,6 +37,11 @@ inline double turn(Vec2 t0, Vec2 t1) { return std::atan2(cross(t0, t1), dot(t0, 
 /// Unit tangent of a MAT element (line or arc) at its start or end.
 Vec2 unitTangent(const MatElement& e, bool at_end);
 
+/// The turn at the joint where element p ends and q starts (see turn).
+inline double jointTurn(const MatElement& p, const MatElement& q) {
+  return turn(unitTangent(p, true), unitTangent(q, false));
+}
+
 /// Whether elements a and b are neighbours on their loop meeting at a flat joint; `at` gets the joint
 /// (of two, as for two half circles, the one nearer `near`).
 bool flatJoint(const std::vector<MatElement>& el, int a, int b, Vec2 near, Vec2* at);

@@ -34,8 +34,7 @@ bool flatJoint(const std::vector<MatElement>& el, int a, int b, Vec2 near, Vec2*
   bool found = false;
   for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, a}}) {
     if (el[p].next != q || el[p].kind == MatElement::Kind::ReflexVertex ||
-        el[q].kind == MatElement::Kind::ReflexVertex ||
-        std::abs(turn(unitTangent(el[p], true), unitTangent(el[q], false))) > kFlatAngle) {
+        el[q].kind == MatElement::Kind::ReflexVertex || std::abs(jointTurn(el[p], el[q])) > kFlatAngle) {
       continue;
     }
     // Two half circles meet at two joints: the one nearer `near`.

@@ -401,8 +401,8 @@ struct Tracer {
   }
 
   // A stand-in for atan2(v.y, v.x) where only the order of directions matters: in (-2, 2], increasing
-  // with the angle over (-π, π] (0 for the zero vector, as atan2), and a tenth of its cost (atan2 took
-  // 5.6 % of the instructions on the 10⁴ square plate).
+  // with the angle over (-π, π] (0 for the zero vector, as atan2), and cheaper (atan2 took 3.4 % of the
+  // instructions on the 10⁴ square plate; with this, 381.1 M -> 375.3 M in all).
   static double pseudoAngle(Vec2 v) {
     const double l1 = std::abs(v.x) + std::abs(v.y);
     if (l1 == 0) return 0.0;
@@ -762,7 +762,7 @@ struct Tracer {
   bool nearlyFlat(int right, int left) const {
     const int p = jointEnd(right, left);
     if (p < 0 || (el[right].kind == MatElement::Kind::Line && el[left].kind == MatElement::Kind::Line)) return false;
-    const double theta = std::abs(mat::turn(mat::unitTangent(el[p], true), mat::unitTangent(el[el[p].next], false)));
+    const double theta = std::abs(mat::jointTurn(el[p], el[el[p].next]));
     const Site& ref = mat::touchingSite(sites[right], sites[left]);
     const Site& other = &ref == &sites[right] ? sites[left] : sites[right];
     auto convex = [](const Site& c) { return c.kind == Site::Kind::Circle && c.sigma < 0; };
@@ -885,6 +885,9 @@ struct Tracer {
     // end point's own solutions when it is not a reflex vertex element).
     // Elements not at the start node that are as near as its own at the start: they belong to it.
     NodeElements joins;
+    auto join = [&](int g) {
+      if (std::find(joins.begin(), joins.end(), g) == joins.end()) joins.push_back(g);
+    };
     auto consider = [&](Vec2 x, double r, int g, bool itself) {
       if (!(r >= -slack)) return;
       const auto& at_start = nodes[from].elements;
@@ -908,7 +911,7 @@ struct Tracer {
         // point is a vertex of the node's is not at the node).
         if (g >= 0 && !n.boundary && !own() && atDistance(g, x0, n.r, 2 * near(), extra()) &&
             onLocus(g, x0, {right, left})) {
-          if (equidistant() && std::find(joins.begin(), joins.end(), g) == joins.end()) joins.push_back(g);
+          if (equidistant()) join(g);
           return;
         }
         // Not at the start but as itself just ahead, less than near() on: the branch ends there. A
@@ -923,7 +926,7 @@ struct Tracer {
         // 1e-10, whose crossings then failed at the first tolerance when traced from inside.
         const bool ahead = bis.curve.kind == MaCurve::Kind::Line ? s > 0 : s > 0 && s < kPi;
         if (!(g >= 0 && itself && !n.boundary && !own() && ahead)) return;
-        if (equidistant() && std::find(joins.begin(), joins.end(), g) == joins.end()) joins.push_back(g);
+        if (equidistant()) join(g);
       }
       if (!(s > 0) || s > s_max || s >= best) return;
       // Another computed position of the start vertex itself (see reach), unless it is a vertex of
@@ -1070,6 +1073,7 @@ struct Tracer {
       return flat || (on(right) && on(left));
     };
     int pieces = 0;
+    // No piece at all for a down_normal.
     for (double done = down_normal ? best : 0.0; done < best && done < s_max; ++pieces) {
       // Pieces are at least min_length / 2 long where the curve is finite, or end where a foot leaves:
       // only a numerical fault could make them shrink without end.
@@ -1246,8 +1250,7 @@ struct Tracer {
       // where the wedge had to end it (the 10⁶ bent star: a turn of 3.2e-5 between two arcs failed the
       // first tolerance), where traced up from the vertex it is found as the first thing met.
       const bool defer =
-          nx.kind == MatElement::Kind::ReflexVertex &&
-          std::abs(mat::turn(mat::unitTangent(p, true), mat::unitTangent(el[nx.next], false))) >= kDeferTurn;
+          nx.kind == MatElement::Kind::ReflexVertex && std::abs(mat::jointTurn(p, el[nx.next])) >= kDeferTurn;
       const int id = addNode(std::move(n));
       attached[id].back() = 1;  // the outside, from the last element round to the first
       const auto& order = nodes[id].elements;
