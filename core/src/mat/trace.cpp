@@ -114,6 +114,14 @@ struct Tracer {
   };
   HugeVector<Link> links;
   HugeVector<int> first_link, link_count;
+  // vertex_node[e]: the boundary node at the end of element e (a reflex vertex element's own), -1
+  // where there is none (a loop of one element).
+  HugeVector<int> vertex_node;
+  // The boundary node at w, an end point of element e.
+  int vertexAt(int e, Vec2 w) const {
+    if (w == el[e].end) return vertex_node[e];
+    return w == el[e].start ? vertex_node[el[e].prev] : -1;
+  }
   void link(int e, int node) {
     links.push_back({node, first_link[e]});
     first_link[e] = static_cast<int>(links.size()) - 1;
@@ -125,7 +133,8 @@ struct Tracer {
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
       : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
         hole_points(Box{{0, 0}, {1, 1}}, 1), tested(elements.size(), -1), walked(elements.size(), -1),
-        cell(std::max(8 * near(), 1e-300)), first_link(elements.size(), -1), link_count(elements.size(), 0) {
+        cell(std::max(8 * near(), 1e-300)), first_link(elements.size(), -1), link_count(elements.size(), 0),
+        vertex_node(elements.size(), -1) {
     // About one boundary vertex and two interior nodes per element, three edges per node.
     nodes.reserve(3 * elements.size());
     attached.reserve(3 * elements.size());
@@ -1163,9 +1172,14 @@ struct Tracer {
       const std::string pair = std::to_string(right) + " and " + std::to_string(left);
       return fail("branch of elements " + pair + " has no end", x0);
     }
-    // A branch never ends where it starts (the start is found again at another computed position of
-    // the vertex only when the tolerance merges distinct vertices).
-    int to = findNode(bx, from);
+    // Run down to where its two elements meet (r 0, no element ending it), the branch ends at that
+    // boundary vertex, whose node is known: the node hash is looked up at random, which misses the
+    // cache nearly every time from 10⁶ elements on (the square plate of 10⁶ segments: 2.0 M of its
+    // 3.5 M branches end so). Elsewhere the end is looked up by position; a branch never ends where it
+    // starts (the start is found again at another computed position of the vertex only when the
+    // tolerance merges distinct vertices).
+    int to = bg < 0 && br == 0.0 ? vertexAt(left, bx) : -1;
+    if (to < 0) to = findNode(bx, from);
     NodeElements around;
     if (to < 0) {
       around = aroundPoint(bx, br, left, right, bg);
@@ -1252,6 +1266,8 @@ struct Tracer {
       const bool defer =
           nx.kind == MatElement::Kind::ReflexVertex && std::abs(mat::jointTurn(p, el[nx.next])) >= kDeferTurn;
       const int id = addNode(std::move(n));
+      vertex_node[i] = id;
+      if (nx.kind == MatElement::Kind::ReflexVertex) vertex_node[p.next] = id;
       attached[id].back() = 1;  // the outside, from the last element round to the first
       const auto& order = nodes[id].elements;
       for (size_t s = 0; s < order.size(); ++s) {
