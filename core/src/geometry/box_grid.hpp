@@ -224,7 +224,7 @@ class BoxGrid {
   double eps_;
   long nx_ = 1, ny_ = 1;
   double inv_x_ = 0, inv_y_ = 0;
-  HugeVector<std::pair<uint32_t, uint32_t>> entries_;  // (cell, id) until finish()
+  std::vector<std::pair<uint32_t, uint32_t>> entries_;  // (cell, id) until finish(), in order: 4 KiB pages
   HugeVector<uint32_t> offsets_, ids_;                   // cell c holds ids_[offsets_[c] .. offsets_[c+1])
   HugeVector<Box> boxes_;
   mutable HugeVector<uint32_t> seen_;

@@ -1,12 +1,20 @@
-// Transparent huge pages for the large arrays a stage fills once (the tracer's nodes, links and
-// branches, the grids' cells, the medial axis's half-edges). Every fresh 4 KiB page costs a fault on
-// first touch, several microseconds on a virtual machine; a 2 MiB page takes one. Measured on the
-// plate of 10⁵ segments with square holes: 37,000 faults in computeMedialAxis without, 4,800 with
-// (a fresh process), and 1.42 s against 1.0 s in the benchmark's forked runs. In a forked process
-// here, 4 MiB filled in 4 KiB pages takes 10 to 16 ms, in 2 MiB pages 0.4 ms; making the blocks of
-// 1 to 4 MiB huge too (reserveHuge) takes the 10⁴ square plate from 3,565 faults to 2,414 (peak memory
-// 19.9 to 21.1 MB, as a block's last page is whole). Linux grants them on request (madvise mode, the
-// usual default); elsewhere, or where they are off, this does nothing.
+// Transparent huge pages for the large arrays a stage looks up at random (the tracer's nodes, links and
+// node hash, the grids' cells, the elements, the medial axis's branch points and half-edges). Every
+// fresh 4 KiB page costs a fault on first touch, several microseconds on a virtual machine; a 2 MiB
+// page takes one, and a TLB entry covers it. Measured on the plate of 10⁵ segments with square holes:
+// 37,000 faults in computeMedialAxis without, 4,800 with (a fresh process), and 1.42 s against 1.0 s
+// in the benchmark's forked runs. In a forked process here, 4 MiB filled in 4 KiB pages takes 10 to
+// 16 ms, in 2 MiB pages 0.4 ms; making the blocks of 1 to 4 MiB huge too (reserveHuge) takes the 10⁴
+// square plate from 3,565 faults to 2,414 (peak memory 19.9 to 21.1 MB, as a block's last page is
+// whole). Linux grants them on request (madvise mode, the usual default); elsewhere, or where they are
+// off, this does nothing.
+//
+// Arrays only filled and read in order (the branches as traced and their sides, a grid's entries) stay
+// in 4 KiB pages: they gain nothing from the TLB's reach, and where a virtual machine hands free memory
+// back to its host (virtio-balloon free page reporting, as here), a fresh huge page whose memory was
+// handed back costs more than its 512 small pages. Measured here, first touching 1 GiB: in 2 MiB pages
+// 1.5 to 2.1 s when the memory had been freed seconds before (as between the benchmark's runs), 0.1 to
+// 0.3 s when just freed; in 4 KiB pages 0.41 to 0.54 s either way.
 #pragma once
 
 #include <cstddef>

@@ -142,7 +142,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   const int first_split = static_cast<int>(d.nodes.size());
   const size_t traced = d.edges.size();
   m.branches = std::move(d.edges);
-  HugeVector<EdgeSides> sides = std::move(d.sides);
+  std::vector<EdgeSides> sides = std::move(d.sides);
   m.branches.resize(traced + splits.size());
   sides.resize(traced + splits.size());
   for (size_t i = traced, w = m.branches.size(), k = splits.size(); i-- > 0;) {

@@ -69,7 +69,7 @@ struct EdgeSides {
 struct Diagram {
   HugeVector<DiagramNode> nodes;
   std::vector<MaBranch> edges;
-  HugeVector<EdgeSides> sides;
+  std::vector<EdgeSides> sides;
 };
 
 /// Branches (split at interior minima of r: initial branch points), branch point kinds from the radius

@@ -89,7 +89,7 @@ struct Tracer {
   // folded_into[i] >= 0: node i was found to be another computed position of that node (see fold).
   HugeVector<int> folded_into;
   std::vector<MaBranch> edges;
-  HugeVector<mat::EdgeSides> sides;  // of edges[i]
+  std::vector<mat::EdgeSides> sides;  // of edges[i]
   // Nodes by position: cells of side 8 near(), so that the nodes within near() of a point lie in its
   // own cell or, near a cell's side, in up to 2 × 2 cells. Cells are hashed into `buckets` (a power of
   // two, about four per element), each the head of a chain of nodes through `in_cell`, which holds
@@ -141,7 +141,8 @@ struct Tracer {
     folded_into.reserve(3 * elements.size());
     links.reserve(8 * elements.size());
     in_cell.reserve(3 * elements.size());
-    reserveHuge(edges, 4 * elements.size());  // handed to the MedialAxis as its branches
+    // Filled and read in order: 4 KiB pages (huge_pages.hpp). The edges become the MedialAxis's branches.
+    edges.reserve(4 * elements.size());
     sides.reserve(4 * elements.size());
     size_t bucket_count = 64;
     while (bucket_count < 4 * elements.size()) bucket_count *= 2;
