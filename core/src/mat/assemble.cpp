@@ -94,10 +94,12 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     reflex[e] = el[e].kind == MatElement::Kind::ReflexVertex;
   }
 
-  // Branch points: one per node; initial ones are added where branches are split.
+  // Branch points: one per node; initial ones are added where branches are split. The boundary nodes
+  // where each element starts and ends bound its region.
   reserveHuge(m.branch_points, d.nodes.size() + d.edges.size() / 4);
   HugeVector<char> boundary(d.nodes.size(), 0), convex_ok(d.nodes.size(), 0);
-  for (size_t i = 0; i < d.nodes.size(); ++i) {
+  HugeVector<int> start_node(ne, -1), end_node(ne, -1);
+  for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
     const auto& n = d.nodes[i];
     BranchPoint p;
     p.position = n.x;
@@ -105,6 +107,9 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     p.elements.assign(n.elements.begin(), n.elements.end());
     std::sort(p.elements.begin(), p.elements.end());
     if (n.boundary) {
+      start_node[n.elements.front()] = i;
+      end_node[n.elements.back()] = i;
+      if (n.elements.size() == 3) start_node[n.elements[1]] = end_node[n.elements[1]] = i;
       boundary[i] = 1;
       const int q = n.elements.front(), e = n.elements.back();
       const bool convex = n.elements.size() == 2 && materialAngle(el[e], el[q]) < kPi - kFlatAngle;
@@ -114,21 +119,21 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     m.branch_points.push_back(std::move(p));
   }
 
+  // The passes over the edges (the branches to be) are few: they are 144 bytes each, and on a large
+  // axis every pass misses the cache once per 64 bytes (on the 10⁵ square plate, a cache of 4 MiB
+  // simulated, each pass cost about 0.35 M of assembling's 6.5 M misses).
   // Which edges are Voronoi edges: between two neighbours on the loop, an edge is an MA branch only
-  // from a convex vertex within the threshold angle.
-  for (size_t i = 0; i < d.edges.size(); ++i) {
-    MaBranch& b = d.edges[i];
-    const int a = d.sides[i].left, c = d.sides[i].right;
-    if (next[a] != c && next[c] != a) continue;
-    const int node = boundary[b.start] ? b.start : b.end;
-    b.voronoi_edge = !(boundary[node] && convex_ok[node]);
-  }
-  // Edges with an interior minimum of r are split there, at an initial branch point each (numbered in
-  // edge order); the branches are the edges taken over and spread out in place from the back, each
-  // split edge's two pieces next to each other.
+  // from a convex vertex within the threshold angle. Edges with an interior minimum of r are split
+  // there, at an initial branch point each (numbered in edge order); the branches are the edges taken
+  // over and spread out in place from the back, each split edge's two pieces next to each other.
   std::vector<std::pair<size_t, double>> splits;
   for (size_t i = 0; i < d.edges.size(); ++i) {
-    const MaBranch& e = d.edges[i];
+    MaBranch& e = d.edges[i];
+    const int a = d.sides[i].left, c = d.sides[i].right;
+    if (next[a] == c || next[c] == a) {
+      const int node = boundary[e.start] ? e.start : e.end;
+      e.voronoi_edge = !(boundary[node] && convex_ok[node]);
+    }
     double tm = 0;
     if (!interiorMinimum(e, tol, tm)) continue;
     BranchPoint p;
@@ -145,7 +150,8 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   std::vector<EdgeSides> sides = std::move(d.sides);
   m.branches.resize(traced + splits.size());
   sides.resize(traced + splits.size());
-  for (size_t i = traced, w = m.branches.size(), k = splits.size(); i-- > 0;) {
+  // Those before the first split stay where they are (most, or all: a pass over every branch less).
+  for (size_t i = traced, w = m.branches.size(), k = splits.size(); k > 0 && i-- > 0;) {
     const MaBranch b = m.branches[i];
     const EdgeSides side = sides[i];
     if (k > 0 && splits[k - 1].first == i) {
@@ -163,68 +169,13 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
       sides[w] = side;
     }
   }
-  {
-    std::vector<int> degree(m.branch_points.size(), 0);
-    for (const auto& b : m.branches) ++degree[b.start], ++degree[b.end];
-    for (size_t i = 0; i < degree.size(); ++i) m.branch_points[i].branches.reserve(degree[i]);
-  }
-  for (int b = 0; b < static_cast<int>(m.branches.size()); ++b) {
-    m.branch_points[m.branches[b].start].branches.push_back(b);
-    m.branch_points[m.branches[b].end].branches.push_back(b);
-  }
 
-  // Kinds of the interior nodes. A branch point where the offset contour changes topology is a
-  // critical point of the distance to the boundary, which is where the point lies in the convex hull
-  // of its nearest boundary points (its feet): there a contour vanishes (final: r goes up along no MA
-  // branch, a local maximum) or two fronts touch (initial: a saddle). Elsewhere a front element just
-  // shrinks to nothing (intermediate), as a convex arc does at its centre, whose feet are the whole
-  // arc. r is quadratic in the parameter at an extremum, so the probe goes 1e-4 into the branch. The
-  // branches rising from each point are counted in one pass over the branches.
-  std::vector<int> up(m.branch_points.size(), 0);
-  {
-    std::vector<double> h(m.branch_points.size());
-    for (size_t i = 0; i < h.size(); ++i) h[i] = m.branch_points[i].h;
-    for (const MaBranch& b : m.branches) {
-      if (b.voronoi_edge) continue;
-      auto rises = [&](int p, double s) { return b.radiusAt(s) - h[p] > 1e-13 * std::max(h[p], tol); };
-      up[b.start] += rises(b.start, 1e-4);
-      up[b.end] += rises(b.end, b.end == b.start ? 1e-4 : 1 - 1e-4);  // a loop: from its start twice
-    }
-  }
-  std::vector<double> angles;
-  for (size_t i = 0; i < d.nodes.size(); ++i) {
-    if (boundary[i]) continue;
-    m.branch_points[i].kind = !amidFeet(el, d.nodes[i], tol, angles) ? BranchPoint::Kind::Intermediate
-                              : up[i] == 0                           ? BranchPoint::Kind::Final
-                                                                     : BranchPoint::Kind::Initial;
-  }
-
-  // Offset stages: the distinct h of initial, intermediate and final branch points.
-  std::vector<std::pair<double, int>> events;
-  for (int i = 0; i < static_cast<int>(m.branch_points.size()); ++i) {
-    const auto k = m.branch_points[i].kind;
-    if (k == BranchPoint::Kind::Initial || k == BranchPoint::Kind::Intermediate || k == BranchPoint::Kind::Final) {
-      events.push_back({m.branch_points[i].h, i});
-    }
-  }
-  std::sort(events.begin(), events.end());
-  for (const auto& [h, i] : events) {
-    if (m.stages.empty() || h - m.stages.back().h > 64 * tol) m.stages.push_back({h, {}});
-    m.stages.back().branch_points.push_back(i);
-  }
-
-  // Half-edges: every region's own element, then both sides of every branch, linked at the points.
-  HugeVector<int> start_node(ne, -1), end_node(ne, -1);
-  for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
-    const auto& n = d.nodes[i];
-    if (!n.boundary) continue;
-    start_node[n.elements.front()] = i;
-    end_node[n.elements.back()] = i;
-    if (n.elements.size() == 3) start_node[n.elements[1]] = end_node[n.elements[1]] = i;
-  }
+  // Half-edges: every region's own element, then both sides of every branch, linked at the points
+  // below. first_out counts the half-edges leaving each point.
   reserveHuge(m.regions, ne);
   m.regions.resize(ne);
   reserveHuge(m.half_edges, ne + 2 * m.branches.size());
+  std::vector<int> first_out(m.branch_points.size() + 1, 0);
   for (int e = 0; e < ne; ++e) {
     if (start_node[e] < 0 || end_node[e] < 0) return fail("element " + std::to_string(e) + " has no end vertex");
     HalfEdge h;
@@ -235,32 +186,70 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     h.region = e;
     m.regions[e] = {e, static_cast<int>(m.half_edges.size())};
     m.half_edges.push_back(h);
+    ++first_out[h.origin + 1];
   }
-  for (int b = 0; b < static_cast<int>(m.branches.size()); ++b) {
+
+  // Kinds of the interior nodes. A branch point where the offset contour changes topology is a
+  // critical point of the distance to the boundary, which is where the point lies in the convex hull
+  // of its nearest boundary points (its feet): there a contour vanishes (final: r goes up along no MA
+  // branch, a local maximum) or two fronts touch (initial: a saddle). Elsewhere a front element just
+  // shrinks to nothing (intermediate), as a convex arc does at its centre, whose feet are the whole
+  // arc. r is quadratic in the parameter at an extremum, so the probe goes 1e-4 into the branch. The
+  // branches rising from each point are counted in the pass that gives the points their branches
+  // (ascending; most points keep them inline, the others grow) and the branches their half-edges.
+  std::vector<int> up(m.branch_points.size(), 0);
+  for (int i = 0; i < static_cast<int>(m.branches.size()); ++i) {
+    const MaBranch& b = m.branches[i];
+    BranchPoint &ps = m.branch_points[b.start], &pe = m.branch_points[b.end];
+    ps.branches.push_back(i);
+    pe.branches.push_back(i);
     const int id = static_cast<int>(m.half_edges.size());
     HalfEdge h;
     h.kind = HalfEdge::Kind::Branch;
-    h.index = b;
-    h.origin = m.branches[b].start;
-    h.target = m.branches[b].end;
-    h.region = sides[b].left;
+    h.index = i;
+    h.origin = b.start;
+    h.target = b.end;
+    h.region = sides[i].left;
     h.twin = id + 1;
     m.half_edges.push_back(h);
     h.reversed = true;
     std::swap(h.origin, h.target);
-    h.region = sides[b].right;
+    h.region = sides[i].right;
     h.twin = id;
     m.half_edges.push_back(h);
+    ++first_out[b.start + 1];
+    ++first_out[b.end + 1];
+    if (b.voronoi_edge) continue;
+    auto rises = [&](const BranchPoint& p, double s) { return b.radiusAt(s) - p.h > 1e-13 * std::max(p.h, tol); };
+    up[b.start] += rises(ps, 1e-4);
+    up[b.end] += rises(pe, b.end == b.start ? 1e-4 : 1 - 1e-4);  // a loop: from its start twice
   }
+  // Offset stages: the distinct h of initial, intermediate and final branch points (every interior
+  // node, and the points where edges were split).
+  std::vector<std::pair<double, int>> events;
+  std::vector<double> angles;
+  for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
+    if (boundary[i]) continue;
+    m.branch_points[i].kind = !amidFeet(el, d.nodes[i], tol, angles) ? BranchPoint::Kind::Intermediate
+                              : up[i] == 0                           ? BranchPoint::Kind::Final
+                                                                     : BranchPoint::Kind::Initial;
+    events.push_back({d.nodes[i].r, i});
+  }
+  for (int i = first_split; i < static_cast<int>(m.branch_points.size()); ++i) {
+    events.push_back({m.branch_points[i].h, i});
+  }
+  std::sort(events.begin(), events.end());
+  for (const auto& [h, i] : events) {
+    if (m.stages.empty() || h - m.stages.back().h > 64 * tol) m.stages.push_back({h, {}});
+    m.stages.back().branch_points.push_back(i);
+  }
+
   // A reflex vertex's own half-edge has zero length: its region arrives at the vertex along one normal,
   // runs along it, and leaves along the other; it is linked after the others.
   auto zeroLength = [&](const HalfEdge& h) { return h.kind == HalfEdge::Kind::Element && reflex[h.index]; };
   // The half-edges leaving each branch point (a few per point), looked up by region.
   const int nh = static_cast<int>(m.half_edges.size());
-  std::vector<int> first_out(m.branch_points.size() + 1, 0), out_edges(nh);
-  for (const auto& h : m.half_edges) {
-    if (h.origin >= 0) ++first_out[h.origin + 1];
-  }
+  std::vector<int> out_edges(nh);
   for (size_t p = 1; p < first_out.size(); ++p) first_out[p] += first_out[p - 1];
   {
     std::vector<int> fill(first_out.begin(), first_out.end() - 1);
