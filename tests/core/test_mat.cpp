@@ -88,3 +88,54 @@ TEST_CASE("mat: a shape and its normalised form have the same axis, element for 
     CHECK(m == expected);
   }
 }
+
+// The invariant checker is what keeps a wrong axis from leaving computeMedialAxis silently: each kind
+// of damage to a correct axis is reported.
+TEST_CASE("mat: checkMedialAxis reports a damaged axis") {
+  Loop hole = test::rectangle({1, 1}, {2, 2});
+  Shape s{test::rectangle({0, 0}, {3, 3}), {hole}};
+  const MedialAxis good = computeMedialAxis(s, {.threshold_angle_deg = 180});
+  REQUIRE(problems(good) == "");
+  auto reports = [](const MedialAxis& m, const std::string& what) {
+    for (const auto& p : checkMedialAxis(m)) {
+      if (p.find(what) != std::string::npos) return true;
+    }
+    return false;
+  };
+  // The first branch half-edge: regions of elements 0.. come first.
+  const int b = static_cast<int>(good.elements.size());
+  REQUIRE(good.half_edges[b].kind == HalfEdge::Kind::Branch);
+  {
+    MedialAxis m = good;
+    std::swap(m.half_edges[b].next, m.half_edges[b + 1].next);
+    CHECK(reports(m, "next/prev"));
+  }
+  {
+    // A point listing a branch that does not end there.
+    MedialAxis m = good;
+    const int at = m.branches[0].start;
+    int k = 0;
+    while (m.branches[k].start == at || m.branches[k].end == at) ++k;
+    m.branch_points[at].branches.push_back(k);
+    CHECK(reports(m, "branch point " + std::to_string(at) + ": branch " + std::to_string(k) + " does not end here"));
+  }
+  {
+    MedialAxis m = good;
+    m.half_edges[0].region = 1;
+    CHECK(reports(m, "element half-edge of another region"));
+  }
+  {
+    // A second element half-edge in region r, where a branch half-edge of r was.
+    MedialAxis m = good;
+    HalfEdge& h = m.half_edges[b];
+    h.kind = HalfEdge::Kind::Element;
+    h.index = h.region;
+    h.twin = -1;
+    CHECK(reports(m, "region " + std::to_string(h.region) + ": two element half-edges"));
+  }
+  {
+    MedialAxis m = good;
+    m.branch_points[m.branches[0].end].position += Vec2{0.25, 0.0};
+    CHECK(!checkMedialAxis(m).empty());
+  }
+}

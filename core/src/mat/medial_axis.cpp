@@ -296,6 +296,10 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
     if (!(m.stages[i - 1].h < m.stages[i].h)) fail("stages not ascending at " + std::to_string(i));
   }
   if (static_cast<int>(m.regions.size()) != ne) fail("not one region per element");
+  // next and prev inverse to each other make every boundary a cycle, and next keeping to the region
+  // keeps each cycle in one: a region whose element has one half-edge has that in one cycle, which the
+  // regions need not be walked round to find (a walk misses the cache at nearly every step).
+  std::vector<int> element_edges(m.regions.size(), 0);
   for (int i = 0; i < nh; ++i) {
     const auto& h = m.half_edges[i];
     auto name = [i] { return "half-edge " + std::to_string(i); };
@@ -308,6 +312,7 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
     }
     if (h.kind == HalfEdge::Kind::Element) {
       if (h.twin != -1 || h.index != h.region) fail(name() + ": element half-edge of another region or with a twin");
+      if (in(h.region, static_cast<int>(element_edges.size()))) ++element_edges[h.region];
     } else if (!in(h.twin, nh) || m.half_edges[h.twin].twin != i || m.half_edges[h.twin].index != h.index ||
                m.half_edges[h.twin].origin != h.target) {
       fail(name() + ": twin");
@@ -318,17 +323,9 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
     if (g.element != r || !in(g.half_edge, nh) || m.half_edges[g.half_edge].kind != HalfEdge::Kind::Element ||
         m.half_edges[g.half_edge].region != r) {
       fail("region " + std::to_string(r) + ": does not start at its element's half-edge");
-      continue;
+    } else if (element_edges[r] != 1) {
+      fail("region " + std::to_string(r) + ": two element half-edges");
     }
-    int h = g.half_edge, steps = 0;
-    do {
-      h = m.half_edges[h].next;
-      if (m.half_edges[h].kind == HalfEdge::Kind::Element && h != g.half_edge) {
-        fail("region " + std::to_string(r) + ": two element half-edges");
-        break;
-      }
-    } while (h != g.half_edge && ++steps <= nh);
-    if (steps > nh) fail("region " + std::to_string(r) + ": boundary does not close");
   }
   return problems;
 }
