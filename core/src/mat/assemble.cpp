@@ -247,32 +247,36 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   // A reflex vertex's own half-edge has zero length: its region arrives at the vertex along one normal,
   // runs along it, and leaves along the other; it is linked after the others.
   auto zeroLength = [&](const HalfEdge& h) { return h.kind == HalfEdge::Kind::Element && reflex[h.index]; };
-  // The half-edges leaving each branch point (a few per point), looked up by region.
+  // The half-edges leaving each branch point (a few per point) with their regions beside them (-1 for
+  // a zero-length one), looked up by region: looked up in the half-edges themselves, they missed the
+  // cache at nearly every look-up on a large axis.
   const int nh = static_cast<int>(m.half_edges.size());
-  std::vector<int> out_edges(nh);
+  std::vector<int> out_edges(nh), out_region(nh);
   for (size_t p = 1; p < first_out.size(); ++p) first_out[p] += first_out[p - 1];
   {
     std::vector<int> fill(first_out.begin(), first_out.end() - 1);
     for (int i = 0; i < nh; ++i) {
-      if (m.half_edges[i].origin >= 0) out_edges[fill[m.half_edges[i].origin]++] = i;
+      const HalfEdge& h = m.half_edges[i];
+      if (h.origin < 0) continue;
+      const int k = fill[h.origin]++;
+      out_edges[k] = i;
+      out_region[k] = zeroLength(h) ? -1 : h.region;
     }
   }
   const int none = nh;
   auto leaving = [&](int region, int origin) {
     if (origin < 0) return none;
     for (int k = first_out[origin]; k < first_out[origin + 1]; ++k) {
-      const HalfEdge& h = m.half_edges[out_edges[k]];
-      if (h.region == region && !zeroLength(h)) return out_edges[k];
+      if (out_region[k] == region) return out_edges[k];
     }
     return none;
   };
   for (int p = 0; p < static_cast<int>(m.branch_points.size()); ++p) {
     for (int k = first_out[p]; k < first_out[p + 1]; ++k) {
-      const HalfEdge& h = m.half_edges[out_edges[k]];
-      if (zeroLength(h) || leaving(h.region, p) == out_edges[k]) continue;
+      if (out_region[k] < 0 || leaving(out_region[k], p) == out_edges[k]) continue;
       std::ostringstream os;
       const Vec2 x = m.branch_points[p].position;
-      os << "region of element " << h.region << " leaves branch point (" << x.x << ", " << x.y << ") twice";
+      os << "region of element " << out_region[k] << " leaves branch point (" << x.x << ", " << x.y << ") twice";
       return fail(os.str());
     }
   }

@@ -303,7 +303,8 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
   for (int i = 0; i < nh; ++i) {
     const auto& h = m.half_edges[i];
     auto name = [i] { return "half-edge " + std::to_string(i); };
-    if (!in(h.next, nh) || !in(h.prev, nh) || m.half_edges[h.next].prev != i || m.half_edges[h.prev].next != i) {
+    // prev[next[i]] == i for every i makes next one-to-one, so next[prev[i]] == i too.
+    if (!in(h.next, nh) || !in(h.prev, nh) || m.half_edges[h.next].prev != i) {
       fail(name() + ": next/prev");
       continue;
     }
