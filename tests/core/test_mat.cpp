@@ -139,3 +139,19 @@ TEST_CASE("mat: checkMedialAxis reports a damaged axis") {
     CHECK(!checkMedialAxis(m).empty());
   }
 }
+
+// A node of more elements than fit the tracer's word of flags per node (31) keeps them in a list.
+TEST_CASE("mat: a regular 40-gon's axis meets in one point of all 40 sides") {
+  const Shape s{test::regularPolygon({0.5, -1}, 2, 40, 0.1), {}};
+  const MedialAxis m = computeMedialAxis(s, {.threshold_angle_deg = 180});
+  REQUIRE(problems(m) == "");
+  int centre = -1;
+  for (size_t i = 0; i < m.branch_points.size(); ++i) {
+    if (m.branch_points[i].kind == BranchPoint::Kind::Final) centre = static_cast<int>(i);
+  }
+  REQUIRE(centre >= 0);
+  CHECK(count(m, BranchPoint::Kind::Final) == 1);
+  CHECK(m.branch_points[centre].elements.size() == 40);
+  CHECK(m.branch_points[centre].branches.size() == 40);
+  CHECK(medialBranches(m) == 40);
+}

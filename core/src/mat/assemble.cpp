@@ -95,11 +95,14 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   }
 
   // Branch points: one per node; initial ones are added where branches are split. The boundary nodes
-  // where each element starts and ends bound its region.
-  reserveHuge(m.branch_points, d.nodes.size() + d.edges.size() / 4);
-  HugeVector<char> boundary(d.nodes.size(), 0), convex_ok(d.nodes.size(), 0);
+  // where each element starts and ends bound its region; whether an interior one lies amid its feet
+  // decides its kind below. The nodes are freed then (peak memory: the half-edges come next).
+  const int node_count = static_cast<int>(d.nodes.size());
+  reserveHuge(m.branch_points, node_count + d.edges.size() / 4);
+  HugeVector<char> boundary(node_count, 0), convex_ok(node_count, 0), amid(node_count, 0);
   HugeVector<int> start_node(ne, -1), end_node(ne, -1);
-  for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
+  std::vector<double> angles;
+  for (int i = 0; i < node_count; ++i) {
     const auto& n = d.nodes[i];
     BranchPoint p;
     p.position = n.x;
@@ -115,9 +118,12 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
       const bool convex = n.elements.size() == 2 && materialAngle(el[e], el[q]) < kPi - kFlatAngle;
       convex_ok[i] = convex && materialAngle(el[e], el[q]) <= ta + 1e-12;
       p.kind = convex_ok[i] ? BranchPoint::Kind::ConvexVertex : BranchPoint::Kind::BoundaryVertex;
+    } else {
+      amid[i] = amidFeet(el, n, tol, angles);
     }
     m.branch_points.push_back(std::move(p));
   }
+  decltype(d.nodes)().swap(d.nodes);
 
   // The passes over the edges (the branches to be) are few: they are 144 bytes each, and on a large
   // axis every pass misses the cache once per 64 bytes (on the 10⁵ square plate, a cache of 4 MiB
@@ -144,7 +150,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     m.branch_points.push_back(std::move(p));
     splits.push_back({i, tm});
   }
-  const int first_split = static_cast<int>(d.nodes.size());
+  const int first_split = node_count;
   const size_t traced = d.edges.size();
   m.branches = std::move(d.edges);
   std::vector<EdgeSides> sides = std::move(d.sides);
@@ -227,13 +233,12 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   // Offset stages: the distinct h of initial, intermediate and final branch points (every interior
   // node, and the points where edges were split).
   std::vector<std::pair<double, int>> events;
-  std::vector<double> angles;
-  for (int i = 0; i < static_cast<int>(d.nodes.size()); ++i) {
+  for (int i = 0; i < node_count; ++i) {
     if (boundary[i]) continue;
-    m.branch_points[i].kind = !amidFeet(el, d.nodes[i], tol, angles) ? BranchPoint::Kind::Intermediate
-                              : up[i] == 0                           ? BranchPoint::Kind::Final
-                                                                     : BranchPoint::Kind::Initial;
-    events.push_back({d.nodes[i].r, i});
+    m.branch_points[i].kind = !amid[i]     ? BranchPoint::Kind::Intermediate
+                              : up[i] == 0 ? BranchPoint::Kind::Final
+                                           : BranchPoint::Kind::Initial;
+    events.push_back({m.branch_points[i].h, i});
   }
   for (int i = first_split; i < static_cast<int>(m.branch_points.size()); ++i) {
     events.push_back({m.branch_points[i].h, i});

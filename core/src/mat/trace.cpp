@@ -33,10 +33,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 namespace matmesh {
 namespace {
@@ -47,8 +49,48 @@ using mat::NodeElements;
 
 // A node's elements counter-clockwise around it (boundary nodes: see startNodes) are the diagram's.
 using Node = mat::DiagramNode;
-// attached[i]: the edge from a node's elements[i] to elements[i + 1] is known.
+// Flags by slot: slot s is the edge from a node's elements[s] to elements[s + 1].
 using Attached = boost::container::small_vector<char, 4>;
+
+// Which of each node's edges are known (traced or outside), by slot: bits of a word for nodes of up to
+// 31 elements (all but a few: a regular polygon's centre has one per side), a list of their own for the
+// others. A list per node took 32 bytes a node, a tenth of the tracer's memory at 10⁶ elements.
+class AttachedSlots {
+ public:
+  void reserve(size_t nodes) { bits_.reserve(nodes); }
+  // A new node's slots, none known.
+  void add(size_t count) {
+    bits_.push_back(count > kInline ? kWide : 0);
+    if (count > kInline) wide_[static_cast<int>(bits_.size()) - 1].assign(count, 0);
+  }
+  bool get(int node, int s) const {
+    return bits_[node] & kWide ? wide_.at(node)[s] != 0 : (bits_[node] >> s & 1) != 0;
+  }
+  void set(int node, int s) {
+    if (bits_[node] & kWide) {
+      wide_.at(node)[s] = 1;
+    } else {
+      bits_[node] |= uint32_t{1} << s;
+    }
+  }
+  // Node's slots from scratch (its elements changed).
+  void assign(int node, const Attached& now) {
+    if (now.size() > kInline) {
+      bits_[node] = kWide;
+      wide_[node].assign(now.begin(), now.end());
+      return;
+    }
+    wide_.erase(node);
+    bits_[node] = 0;
+    for (size_t s = 0; s < now.size(); ++s) bits_[node] |= uint32_t{now[s] != 0} << s;
+  }
+
+ private:
+  static constexpr size_t kInline = 31;
+  static constexpr uint32_t kWide = uint32_t{1} << 31;
+  HugeVector<uint32_t> bits_;
+  std::unordered_map<int, std::vector<char>> wide_;
+};
 
 Box elementBox(const MatElement& e) {
   Box b;
@@ -85,7 +127,7 @@ struct Tracer {
   std::vector<std::pair<double, int>> pending;  // searchPiece: those not solved yet, by squared distance
   int trace_count = 0;
   HugeVector<Node> nodes;
-  HugeVector<Attached> attached;  // of nodes[i]
+  AttachedSlots attached;  // of nodes[i]
   // folded_into[i] >= 0: node i was found to be another computed position of that node (see fold).
   HugeVector<int> folded_into;
   std::vector<MaBranch> edges;
@@ -239,7 +281,7 @@ struct Tracer {
     in_cell.push_back({n.x, head});
     head = id;
     for (int e : n.elements) link(e, id);
-    attached.emplace_back(n.elements.size(), 0);
+    attached.add(n.elements.size());
     folded_into.push_back(-1);
     nodes.push_back(std::move(n));
     return id;
@@ -305,13 +347,13 @@ struct Tracer {
     Attached now(order.size(), 0);
     const int k = static_cast<int>(n.elements.size());
     for (int s = 0; s < k; ++s) {
-      if (!attached[id][s]) continue;
+      if (!attached.get(id, s)) continue;
       const int found = slotOf(order, n.elements[s], n.elements[(s + 1) % k]);
       if (found < 0) return false;
       now[found] = 1;
     }
     n.elements = order;
-    attached[id] = now;
+    attached.assign(id, now);
     for (size_t s = 0; s < order.size(); ++s) {
       if (!now[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
     }
@@ -338,10 +380,10 @@ struct Tracer {
     const NodeElements& order = nodes[from].elements;
     const int k = static_cast<int>(order.size());
     for (int s = 0; s < k; ++s) {
-      if (!attached[from][s]) continue;
+      if (!attached.get(from, s)) continue;
       const int slot = slotOf(nodes[to].elements, order[s], order[(s + 1) % k]);
-      if (slot < 0 || attached[to][slot]) return false;
-      attached[to][slot] = 1;
+      if (slot < 0 || attached.get(to, slot)) return false;
+      attached.set(to, slot);
     }
     folded_into[from] = to;
     return true;
@@ -1208,7 +1250,7 @@ struct Tracer {
       if (!fold(from, to)) return fail("branch points of elements that do not fit together", bx);
       return;
     }
-    if (found < 0 || attached[to][found]) {
+    if (found < 0 || attached.get(to, found)) {
       std::ostringstream os;
       os << "branch of elements " << right << " and " << left << " arrives at a branch point that "
          << (found < 0 ? "does not have them adjacent" : "already has that branch") << " (its elements";
@@ -1216,8 +1258,8 @@ struct Tracer {
       os << ")";
       return fail(os.str(), m.x);
     }
-    attached[to][found] = 1;
-    attached[from][slot] = 1;
+    attached.set(to, found);
+    attached.set(from, slot);
     if (bis.curve.kind != MaCurve::Kind::Line) {
       // Conic parameters are angles: keep t_to on the travelled side of t_from.
       t_to = t0 + dir * best;
@@ -1269,10 +1311,10 @@ struct Tracer {
       const int id = addNode(std::move(n));
       vertex_node[i] = id;
       if (nx.kind == MatElement::Kind::ReflexVertex) vertex_node[p.next] = id;
-      attached[id].back() = 1;  // the outside, from the last element round to the first
+      attached.set(id, static_cast<int>(nodes[id].elements.size()) - 1);  // the outside, last element to first
       const auto& order = nodes[id].elements;
       for (size_t s = 0; s < order.size(); ++s) {
-        if (!attached[id][s]) (defer ? later : jobs).push_back({id, order[s], order[(s + 1) % order.size()]});
+        if (!attached.get(id, s)) (defer ? later : jobs).push_back({id, order[s], order[(s + 1) % order.size()]});
       }
     }
   }
@@ -1295,7 +1337,7 @@ struct Tracer {
       q.pop_front();
       if (folded_into[j.node] >= 0) continue;
       const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
-      if (slot >= 0 && !attached[j.node][slot]) trace(j.node, slot);
+      if (slot >= 0 && !attached.get(j.node, slot)) trace(j.node, slot);
     }
   }
 };
