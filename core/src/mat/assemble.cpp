@@ -230,6 +230,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     up[b.start] += rises(ps, 1e-4);
     up[b.end] += rises(pe, b.end == b.start ? 1e-4 : 1 - 1e-4);  // a loop: from its start twice
   }
+  std::vector<EdgeSides>().swap(sides);  // (freed before the largest arrays of the linking below)
   // Offset stages: the distinct h of initial, intermediate and final branch points (every interior
   // node, and the points where edges were split).
   std::vector<std::pair<double, int>> events;
@@ -248,6 +249,8 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     if (m.stages.empty() || h - m.stages.back().h > 64 * tol) m.stages.push_back({h, {}});
     m.stages.back().branch_points.push_back(i);
   }
+  std::vector<std::pair<double, int>>().swap(events);
+  std::vector<int>().swap(up);
 
   // A reflex vertex's own half-edge has zero length: its region arrives at the vertex along one normal,
   // runs along it, and leaves along the other; it is linked after the others.
