@@ -54,7 +54,7 @@ using Attached = boost::container::small_vector<char, 4>;
 
 // Which of each node's edges are known (traced or outside), by slot: bits of a word for nodes of up to
 // 31 elements (all but a few: a regular polygon's centre has one per side), a list of their own for the
-// others. A list per node took 32 bytes a node, a tenth of the tracer's memory at 10⁶ elements.
+// others. A list per node took 32 bytes a node: 72 MB of the tracer's 1.16 GB on the 10⁶ square plate.
 class AttachedSlots {
  public:
   void reserve(size_t nodes) { bits_.reserve(nodes); }
