@@ -89,18 +89,21 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   const int ne = static_cast<int>(el.size());
   HugeVector<int> next(ne);
   HugeVector<char> reflex(ne);
+  // The boundary nodes where each element starts and ends bound its region.
+  const HugeVector<int> end_node = std::move(d.vertex_node);
+  HugeVector<int> start_node(ne);
   for (int e = 0; e < ne; ++e) {
     next[e] = el[e].next;
     reflex[e] = el[e].kind == MatElement::Kind::ReflexVertex;
+    start_node[e] = end_node[el[e].prev];
   }
 
-  // Branch points: one per node; initial ones are added where branches are split. The boundary nodes
-  // where each element starts and ends bound its region; whether an interior one lies amid its feet
-  // decides its kind below. The nodes are freed then (peak memory: the half-edges come next).
+  // Branch points: one per node; initial ones are added where branches are split. Whether an interior
+  // node lies amid its feet decides its kind below. The nodes are freed then (peak memory: the
+  // half-edges come next).
   const int node_count = static_cast<int>(d.nodes.size());
   reserveHuge(m.branch_points, node_count + d.edges.size() / 4);
   HugeVector<char> boundary(node_count, 0), convex_ok(node_count, 0), amid(node_count, 0);
-  HugeVector<int> start_node(ne, -1), end_node(ne, -1);
   std::vector<double> angles;
   for (int i = 0; i < node_count; ++i) {
     const auto& n = d.nodes[i];
@@ -110,9 +113,6 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     p.elements.assign(n.elements.begin(), n.elements.end());
     std::sort(p.elements.begin(), p.elements.end());
     if (n.boundary) {
-      start_node[n.elements.front()] = i;
-      end_node[n.elements.back()] = i;
-      if (n.elements.size() == 3) start_node[n.elements[1]] = end_node[n.elements[1]] = i;
       boundary[i] = 1;
       const int q = n.elements.front(), e = n.elements.back();
       const bool convex = n.elements.size() == 2 && materialAngle(el[e], el[q]) < kPi - kFlatAngle;

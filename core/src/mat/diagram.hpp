@@ -65,11 +65,13 @@ struct EdgeSides {
 };
 
 /// Edges are the branches as traced, start to end (voronoi_edge not yet decided), sides[i] the sides of
-/// edges[i]: the MedialAxis takes them over, so that the branches are not held twice.
+/// edges[i]: the MedialAxis takes them over, so that the branches are not held twice. vertex_node[e] is
+/// the boundary node at the end of element e (a reflex vertex element's own), -1 where there is none.
 struct Diagram {
   HugeVector<DiagramNode> nodes;
   std::vector<MaBranch> edges;
   std::vector<EdgeSides> sides;
+  HugeVector<int> vertex_node;
 };
 
 /// Branches (split at interior minima of r: initial branch points), branch point kinds from the radius

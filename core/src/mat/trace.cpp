@@ -157,7 +157,7 @@ struct Tracer {
   HugeVector<Link> links;
   HugeVector<int> first_link, link_count;
   // vertex_node[e]: the boundary node at the end of element e (a reflex vertex element's own), -1
-  // where there is none (a loop of one element).
+  // where there is none (a loop of one element); handed to the diagram.
   HugeVector<int> vertex_node;
   // The boundary node at w, an end point of element e.
   int vertexAt(int e, Vec2 w) const {
@@ -408,6 +408,9 @@ struct Tracer {
     for (MaBranch& b : edges) {
       b.start = resolve(b.start);
       b.end = resolve(b.end);
+    }
+    for (int& v : vertex_node) {
+      if (v >= 0) v = resolve(v);
     }
   }
 
@@ -1360,6 +1363,7 @@ MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol,
     d.nodes = std::move(tracer.nodes);
     d.edges = std::move(tracer.edges);
     d.sides = std::move(tracer.sides);
+    d.vertex_node = std::move(tracer.vertex_node);
   }
   MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params);
   // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
