@@ -169,7 +169,10 @@ struct Tracer {
     first_link[e] = static_cast<int>(links.size()) - 1;
     ++link_count[e];
   }
-  std::deque<Job> jobs, later;
+  // Branches to trace (see nextJob): the boundary vertices' (`starts`), the branch points' (`jobs`, a
+  // stack) and the normals at reflex vertices (`later`).
+  std::deque<Job> starts, later;
+  std::vector<Job> jobs;
   std::string error;
 
   Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
@@ -318,19 +321,24 @@ struct Tracer {
   // the same vertex computed from another triple.
   int sameVertex(Vec2 x, double r, const NodeElements& around, int except) const {
     if (around.size() < 3) return -1;
-    int pivot = around[0];
-    for (int e : around) {
-      if (link_count[e] < link_count[pivot]) pivot = e;
-    }
+    // A node sharing three of the k elements has one of any k - 2 of them: the chains of the k - 2
+    // shortest are walked. One chain alone missed a vertex of four elements computed from the other
+    // three (the 10⁶ bent star traced depth first: 1.35e-8 apart, just beyond near(), it became two
+    // branch points, and the normal between them was traced twice).
+    NodeElements pivots = around;
+    std::sort(pivots.begin(), pivots.end(), [&](int a, int b) { return link_count[a] < link_count[b]; });
+    pivots.resize(around.size() - 2);
     int best = -1;
-    for (int k = first_link[pivot]; k >= 0; k = links[k].next) {
-      const int id = links[k].node;
-      const Node& m = nodes[id];
-      if (id == except || m.boundary || folded_into[id] >= 0 || distance(m.x, x) > reach(r) ||
-          std::abs(m.r - r) > reach(r)) {
-        continue;
+    for (int pivot : pivots) {
+      for (int k = first_link[pivot]; k >= 0; k = links[k].next) {
+        const int id = links[k].node;
+        const Node& m = nodes[id];
+        if (id == except || m.boundary || folded_into[id] >= 0 || distance(m.x, x) > reach(r) ||
+            std::abs(m.r - r) > reach(r)) {
+          continue;
+        }
+        if (shareThree(around, m.elements) && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
       }
-      if (shareThree(around, m.elements) && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
     }
     return best;
   }
@@ -1317,27 +1325,46 @@ struct Tracer {
       attached.set(id, static_cast<int>(nodes[id].elements.size()) - 1);  // the outside, last element to first
       const auto& order = nodes[id].elements;
       for (size_t s = 0; s < order.size(); ++s) {
-        if (!attached.get(id, s)) (defer ? later : jobs).push_back({id, order[s], order[(s + 1) % order.size()]});
+        if (!attached.get(id, s)) (defer ? later : starts).push_back({id, order[s], order[(s + 1) % order.size()]});
       }
     }
   }
 
-  // First in, first out, a node's own branches after those arriving at it in the meantime have
-  // completed its elements (merge). Depth first instead (last in, first out), branches leave nodes
-  // whose elements are still incomplete: measured, the dense 10⁵ star then fails ("has no end") and so
-  // does the 10⁵ polygon plate (a branch arriving at a node that lacks its pair). The normals at reflex
+  // The order of the branches. First those of the boundary vertices, in loop order: a branch of two
+  // nearly tangent arcs is traced as the normal at their joint (nearlyFlat), where from the branch
+  // point at its other end the conic of two nearly coincident circles is too ill-conditioned to
+  // follow (depth first from the start, 18 of the survey's glyphs failed the first tolerance, "has no
+  // end", as DejaVuSans U+03A9). Then the branch points' own branches depth first (last in, first
+  // out): the next branch leaves the branch point made last, whose elements, sites and grid cells are
+  // still in cache. Breadth first, the pending branches form a front across the whole shape, each
+  // step a cache miss from 10⁵ elements on (medians at 10⁶: the square plate 18.0 -> 14.8 s, the
+  // polygon plate 33.8 -> 20.9 s, the star 29.9 -> 25.9 s, in alternating runs). The normals at reflex
   // vertices (but nearly flat ones, see kDeferTurn) wait (`later`) until nothing else is left: by then
   // they have been traced down from the node at their other end (all of them, on the 10⁴ plates),
   // which costs no search (see down_normal), where tracing them up from the vertex searches for that
   // node. Measured on the 10⁴ square plate, whose 20,000 normals are 57 % of its branches: 571.7 M ->
   // 381.1 M instructions in all (with down_normal); the polygon plate 943.6 M -> 674.5 M, the star
   // 771.4 M -> 598.9 M (-> 618.1 M with its nearly flat ones traced up, and pseudoAngle).
+  bool nextJob(Job& j) {
+    if (!starts.empty()) {
+      j = starts.front();
+      starts.pop_front();
+    } else if (!jobs.empty()) {
+      j = jobs.back();
+      jobs.pop_back();
+    } else if (!later.empty()) {
+      j = later.front();
+      later.pop_front();
+    } else {
+      return false;
+    }
+    return true;
+  }
+
   void run() {
     startNodes();
-    while ((!jobs.empty() || !later.empty()) && error.empty()) {
-      auto& q = jobs.empty() ? later : jobs;
-      const Job j = q.front();
-      q.pop_front();
+    Job j;
+    while (error.empty() && nextJob(j)) {
       if (folded_into[j.node] >= 0) continue;
       const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
       if (slot >= 0 && !attached.get(j.node, slot)) trace(j.node, slot);
