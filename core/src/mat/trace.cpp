@@ -149,7 +149,7 @@ struct Tracer {
   struct Job {
     int node, right, left;
   };
-  // The interior and boundary nodes at element e: a chain through `links` from first_link[e], of
+  // The interior nodes at element e (for sameVertex): a chain through `links` from first_link[e], of
   // link_count[e] nodes.
   struct Link {
     int node, next;
@@ -283,7 +283,9 @@ struct Tracer {
     int& head = buckets[bucket(i, j)];
     in_cell.push_back({n.x, head});
     head = id;
-    for (int e : n.elements) link(e, id);
+    if (!n.boundary) {
+      for (int e : n.elements) link(e, id);
+    }
     attached.add(n.elements.size());
     folded_into.push_back(-1);
     nodes.push_back(std::move(n));
@@ -326,15 +328,19 @@ struct Tracer {
     // three (the 10⁶ bent star traced depth first: 1.35e-8 apart, just beyond near(), it became two
     // branch points, and the normal between them was traced twice).
     NodeElements pivots = around;
-    std::sort(pivots.begin(), pivots.end(), [&](int a, int b) { return link_count[a] < link_count[b]; });
-    pivots.resize(around.size() - 2);
+    auto fewer = [&](int a, int b) { return link_count[a] < link_count[b]; };
+    if (pivots.size() == 3) {
+      pivots = {*std::min_element(pivots.begin(), pivots.end(), fewer)};
+    } else {
+      std::sort(pivots.begin(), pivots.end(), fewer);
+      pivots.resize(around.size() - 2);
+    }
     int best = -1;
     for (int pivot : pivots) {
       for (int k = first_link[pivot]; k >= 0; k = links[k].next) {
         const int id = links[k].node;
         const Node& m = nodes[id];
-        if (id == except || m.boundary || folded_into[id] >= 0 || distance(m.x, x) > reach(r) ||
-            std::abs(m.r - r) > reach(r)) {
+        if (id == except || folded_into[id] >= 0 || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) {
           continue;
         }
         if (shareThree(around, m.elements) && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
