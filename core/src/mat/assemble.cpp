@@ -4,6 +4,7 @@
 // distances H (eq. 8), the threshold angle TA (3.2) deciding which convex-vertex bisectors are MA
 // branches, and the Voronoi regions as faces of a half-edge structure (3.4).
 #include "../geometry/huge_pages.hpp"
+#include "../geometry/prefetch.hpp"
 #include "diagram.hpp"
 
 #include <matmesh/curves.hpp>
@@ -107,6 +108,9 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   std::vector<double> angles;
   for (int i = 0; i < node_count; ++i) {
     const auto& n = d.nodes[i];
+    if (i + kPrefetchAhead < node_count) {
+      for (int e : d.nodes[i + kPrefetchAhead].elements) prefetch(&el[e]);
+    }
     BranchPoint p;
     p.position = n.x;
     p.h = n.r;
@@ -206,6 +210,11 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   std::vector<int> up(m.branch_points.size(), 0);
   for (int i = 0; i < static_cast<int>(m.branches.size()); ++i) {
     const MaBranch& b = m.branches[i];
+    if (i + kPrefetchAhead < static_cast<int>(m.branches.size())) {
+      const MaBranch& ahead = m.branches[i + kPrefetchAhead];
+      prefetch(&m.branch_points[ahead.start].branches);
+      prefetch(&m.branch_points[ahead.end].branches);
+    }
     BranchPoint &ps = m.branch_points[b.start], &pe = m.branch_points[b.end];
     ps.branches.push_back(i);
     pe.branches.push_back(i);
@@ -290,6 +299,15 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   }
   for (int i = 0; i < static_cast<int>(m.half_edges.size()); ++i) {
     auto& h = m.half_edges[i];
+    // The look-ups of `leaving` two steps deep: the point's range, then its half-edges.
+    if (i + 2 * kPrefetchAhead < nh && m.half_edges[i + 2 * kPrefetchAhead].target >= 0) {
+      prefetch(&first_out[m.half_edges[i + 2 * kPrefetchAhead].target]);
+    }
+    if (i + kPrefetchAhead < nh && m.half_edges[i + kPrefetchAhead].target >= 0) {
+      const int k = first_out[m.half_edges[i + kPrefetchAhead].target];
+      prefetch(&out_region[k]);
+      prefetch(&out_edges[k]);
+    }
     if (zeroLength(h)) continue;
     if (h.kind == HalfEdge::Kind::Branch && reflex[h.region] && h.target == start_node[h.region]) {
       const int z = m.regions[h.region].half_edge;

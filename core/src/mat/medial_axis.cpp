@@ -4,6 +4,7 @@
 #include <matmesh/mat.hpp>
 
 #include "../geometry/huge_pages.hpp"
+#include "../geometry/prefetch.hpp"
 #include "diagram.hpp"
 
 #include <array>
@@ -234,6 +235,11 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
   for (int i = 0; i < nb; ++i) ends[i] = {m.branches[i].start, m.branches[i].end};
   for (int i = 0; i < np; ++i) {
     const auto& p = m.branch_points[i];
+    if (i + kPrefetchAhead < np) {
+      for (int e : m.branch_points[i + kPrefetchAhead].elements) {
+        if (in(e, ne)) prefetch(&m.elements[e]);
+      }
+    }
     for (int e : p.elements) {
       if (!in(e, ne)) {
         fail("branch point " + std::to_string(i) + ": element index " + std::to_string(e));
@@ -252,6 +258,15 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
   }
   for (int i = 0; i < nb; ++i) {
     const auto& b = m.branches[i];
+    if (i + kPrefetchAhead < nb) {
+      const auto& ahead = m.branches[i + kPrefetchAhead];
+      for (int e : {ahead.element_a, ahead.element_b}) {
+        if (in(e, ne)) prefetch(&m.elements[e]);
+      }
+      for (int p : {ahead.start, ahead.end}) {
+        if (in(p, np)) prefetch(&m.branch_points[p].h);
+      }
+    }
     auto name = [i] { return "branch " + std::to_string(i); };
     if (!in(b.element_a, ne) || !in(b.element_b, ne) || b.element_a >= b.element_b) {
       fail(name() + ": element indices");
@@ -302,6 +317,9 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
   std::vector<int> element_edges(m.regions.size(), 0);
   for (int i = 0; i < nh; ++i) {
     const auto& h = m.half_edges[i];
+    if (i + kPrefetchAhead < nh && in(m.half_edges[i + kPrefetchAhead].next, nh)) {
+      prefetch(&m.half_edges[m.half_edges[i + kPrefetchAhead].next]);
+    }
     auto name = [i] { return "half-edge " + std::to_string(i); };
     // prev[next[i]] == i for every i makes next one-to-one, so next[prev[i]] == i too.
     if (!in(h.next, nh) || !in(h.prev, nh) || m.half_edges[h.next].prev != i) {
