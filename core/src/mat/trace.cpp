@@ -323,22 +323,27 @@ struct Tracer {
   // the same vertex computed from another triple.
   int sameVertex(Vec2 x, double r, const NodeElements& around, int except) const {
     if (around.size() < 3) return -1;
-    // A node sharing three of the k elements has one of any k - 2 of them: the chains of the k - 2
-    // shortest are walked. One chain alone missed a vertex of four elements computed from the other
-    // three (the 10⁶ bent star traced depth first: 1.35e-8 apart, just beyond near(), it became two
-    // branch points, and the normal between them was traced twice).
-    NodeElements pivots = around;
-    auto fewer = [&](int a, int b) { return link_count[a] < link_count[b]; };
-    if (pivots.size() == 3) {
-      pivots = {*std::min_element(pivots.begin(), pivots.end(), fewer)};
-    } else {
-      std::sort(pivots.begin(), pivots.end(), fewer);
-      pivots.resize(around.size() - 2);
+    // A node sharing three of the k elements has one of any k - 2 of them: the chains of all but the
+    // two most linked are walked. One chain alone missed a vertex of four elements computed from the
+    // other three (the 10⁶ bent star traced depth first: 1.35e-8 apart, just beyond near(), it became
+    // two branch points, and the normal between them was traced twice).
+    const int k = static_cast<int>(around.size());
+    int most = 0, next_most = 1;
+    if (link_count[around[next_most]] > link_count[around[most]]) std::swap(most, next_most);
+    for (int i = 2; i < k; ++i) {
+      const int c = link_count[around[i]];
+      if (c > link_count[around[most]]) {
+        next_most = most;
+        most = i;
+      } else if (c > link_count[around[next_most]]) {
+        next_most = i;
+      }
     }
     int best = -1;
-    for (int pivot : pivots) {
-      for (int k = first_link[pivot]; k >= 0; k = links[k].next) {
-        const int id = links[k].node;
+    for (int i = 0; i < k; ++i) {
+      if (i == most || i == next_most) continue;
+      for (int l = first_link[around[i]]; l >= 0; l = links[l].next) {
+        const int id = links[l].node;
         const Node& m = nodes[id];
         if (id == except || folded_into[id] >= 0 || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) {
           continue;
