@@ -305,8 +305,10 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     }
     if (i + kPrefetchAhead < nh && m.half_edges[i + kPrefetchAhead].target >= 0) {
       const int k = first_out[m.half_edges[i + kPrefetchAhead].target];
-      prefetch(&out_region[k]);
-      prefetch(&out_edges[k]);
+      if (k < nh) {
+        prefetch(&out_region[k]);
+        prefetch(&out_edges[k]);
+      }
     }
     if (zeroLength(h)) continue;
     if (h.kind == HalfEdge::Kind::Branch && reflex[h.region] && h.target == start_node[h.region]) {
