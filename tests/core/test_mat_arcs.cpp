@@ -134,6 +134,19 @@ TEST_CASE("mat arcs: the shipped samples and the glyph outlines pass the brute-f
   }
 }
 
+TEST_CASE("mat arcs: a glyph's nearly tangent arcs are traced at the first tolerance") {
+  // Traced depth first from the start, the branch of two of its nearly tangent arcs was traced from the
+  // branch point at its far end, where their conic is too ill-conditioned to follow ("has no end"); it
+  // is traced from their joint, the boundary vertices' branches coming first (nextJob in trace.cpp).
+  const io::Loaded loaded = io::load(std::string(MATMESH_TEST_DATA) + "/svg/glyph_Omega_survey.svg");
+  REQUIRE(loaded.regions.size() == 1);
+  const Shape s = approximateCurves(loaded.regions[0], kDefaultCurveTolerance);
+  const MedialAxis m = computeMedialAxis(s);
+  REQUIRE(m.error.empty());
+  CHECK(m.tolerance == MatParams{}.merge_tolerance * s.boundingBox().diagonal());
+  CHECK(checkMedialAxis(m).empty());
+}
+
 TEST_CASE("mat arcs: circles, annuli, and circles nearly touching") {
   CHECK(bruteForce(Shape{test::circle({0, 0}, 1), {}}) == "");
   CHECK(bruteForce(Shape{test::circle({0, 0}, 5), {test::circle({0, 0}, 2, false)}}) == "");
