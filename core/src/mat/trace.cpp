@@ -1343,21 +1343,22 @@ struct Tracer {
 
   // The order of the branches. First those of the boundary vertices, in loop order: a branch of two
   // nearly tangent arcs is traced as the normal at their joint (nearlyFlat), where from the branch
-  // point at its other end the conic of two nearly coincident circles is too ill-conditioned to follow
-  // (depth first from the start, 31 of the survey's 3,291 inputs failed the first tolerance, 16 of
-  // them "has no end", as DejaVuSans U+03A9). Then the branch points' own branches depth first (last
-  // in, first out): the next branch leaves the branch point made last, whose elements, sites and grid
-  // cells are still in cache. Breadth first, the pending branches formed a front across the whole
-  // shape, too much to stay in cache from 10⁵ elements on: a plate of 5000 × 50 square holes took 0.72
-  // of the time of one of 500 × 500, and at 10⁶, single runs alternating (a slow spell of the
-  // machine), the square plate went from 18.0 to 14.8 s, the polygon plate 33.8 to 20.9 s, the star
-  // 29.9 to 25.9 s. The normals at reflex vertices (but nearly flat ones, see kDeferTurn) wait
-  // (`later`) until nothing else is left: by then they have been traced down from the node at their
-  // other end (all of them, on the 10⁴ plates), which costs no search (see down_normal), where tracing
-  // them up from the vertex searches for that node. Measured on the 10⁴ square plate, whose 20,000
-  // normals are 57 % of its branches: 571.7 M -> 381.1 M instructions in all (with down_normal); the
-  // polygon plate 943.6 M -> 674.5 M, the star 771.4 M -> 598.9 M (-> 618.1 M with its nearly flat
-  // ones traced up, and pseudoAngle).
+  // point at its other end the conic of two nearly coincident circles is too ill-conditioned to
+  // follow (depth first from the start, 31 of the survey's 3,291 inputs failed the first tolerance,
+  // 16 of them "has no end", as DejaVuSans U+03A9). Then the branch points' own branches depth
+  // first (last in, first out): the next branch leaves the branch point made last, whose elements,
+  // sites and grid cells are still in cache. Breadth first, the pending branches formed a front
+  // across the whole shape, too much to stay in cache from 10⁵ elements on: a plate of 5000 × 50
+  // square holes took 0.68 of the time of one of 500 × 500 (medians of 3 alternating rounds), and
+  // at 10⁶, single runs alternating (a slow spell of the machine), the square plate went from 18.0
+  // to 14.8 s, the polygon plate 33.8 to 20.9 s, the star 29.9 to 25.9 s. The normals at reflex
+  // vertices (but nearly flat ones, see kDeferTurn) wait (`later`) until nothing else is left: by
+  // then they have been traced down from the node at their other end (all of them, on the 10⁴
+  // plates), which costs no search (see down_normal), where tracing them up from the vertex
+  // searches for that node. Measured on the 10⁴ square plate, whose 20,000 normals are 57 % of its
+  // branches: 571.7 M -> 381.1 M instructions in all (with down_normal); the polygon plate 943.6 M
+  // -> 674.5 M, the star 771.4 M -> 598.9 M (-> 618.1 M with its nearly flat ones traced up, and
+  // pseudoAngle).
   bool nextJob(Job& j) {
     if (!starts.empty()) {
       j = starts.front();
