@@ -265,8 +265,8 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
   // runs along it, and leaves along the other; it is linked after the others.
   auto zeroLength = [&](const HalfEdge& h) { return h.kind == HalfEdge::Kind::Element && reflex[h.index]; };
   // The half-edges leaving each branch point (a few per point) with their regions beside them (-1 for
-  // a zero-length one), looked up by region: looked up in the half-edges themselves, they missed the
-  // cache at nearly every look-up on a large axis.
+  // a zero-length one), looked up by region: in the half-edges themselves, each look-up would read a
+  // 32-byte half-edge somewhere else in memory.
   const int nh = static_cast<int>(m.half_edges.size());
   std::vector<int> out_edges(nh), out_region(nh);
   for (size_t p = 1; p < first_out.size(); ++p) first_out[p] += first_out[p - 1];

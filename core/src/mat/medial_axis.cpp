@@ -313,7 +313,7 @@ std::vector<std::string> checkMedialAxis(const MedialAxis& m) {
   if (static_cast<int>(m.regions.size()) != ne) fail("not one region per element");
   // next and prev inverse to each other make every boundary a cycle, and next keeping to the region
   // keeps each cycle in one: a region whose element has one half-edge has that in one cycle, which the
-  // regions need not be walked round to find (a walk misses the cache at nearly every step).
+  // regions need not be walked round to find (a walk jumps about memory at every step).
   std::vector<int> element_edges(m.regions.size(), 0);
   for (int i = 0; i < nh; ++i) {
     const auto& h = m.half_edges[i];

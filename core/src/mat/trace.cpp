@@ -1238,9 +1238,9 @@ struct Tracer {
       return fail("branch of elements " + pair + " has no end", x0);
     }
     // Run down to where its two elements meet (r 0, no element ending it), the branch ends at that
-    // boundary vertex, whose node is known: the node hash is looked up at random, which misses the
-    // cache nearly every time from 10⁶ elements on (the square plate of 10⁶ segments: 2.0 M of its
-    // 3.5 M branches end so). Elsewhere the end is looked up by position; a branch never ends where it
+    // boundary vertex, whose node is known, instead of a look-up at random in the node hash (the
+    // square plate of 10⁶ segments: 2.0 M of its 3.5 M branches end so, and findNode went from 8.4 to
+    // 2.9 % of perf's samples). Elsewhere the end is looked up by position; a branch never ends where it
     // starts (the start is found again at another computed position of the vertex only when the
     // tolerance merges distinct vertices).
     int to = bg < 0 && br == 0.0 ? vertexAt(left, bx) : -1;
