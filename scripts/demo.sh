@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 sample=${1:-assets/plate.json}
 bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j2
+# Only what the demo runs: the tests and benchmarks are scripts/test.sh's to build.
+cmake --build build -j2 --target matmesh-cli matmesh-viewer matmesh-viewer-headless
 ./build/matmesh info "$sample"
 mkdir -p out
 ./build/matmesh mat "$sample" -o out/demo-mat.json

@@ -10,10 +10,11 @@ packages=(
   build-essential cmake pkg-config git
   # core
   libglm-dev nlohmann-json3-dev libcli11-dev libdime-dev libpugixml-dev libboost-dev
-  # viewer
-  libglfw3-dev libimgui-dev libstb-dev libosmesa6-dev libgl-dev libegl-dev xvfb xauth
-  # tests
-  doctest-dev python3
+  # viewer (libopengl-dev: GLVND's libOpenGL.so, which CMake prefers for OpenGL::GL; no -dev package
+  # pulls it in without recommends)
+  libglfw3-dev libimgui-dev libstb-dev libosmesa6-dev libgl-dev libopengl-dev libegl-dev xvfb xauth
+  # tests (meshio and Gmsh read the written meshes back)
+  doctest-dev python3 python3-meshio python3-gmsh
 )
 for option in "$@"; do
   case "$option" in

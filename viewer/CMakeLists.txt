@@ -15,6 +15,20 @@
 #                     bench/ (matmesh-bench-viewer).
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+# Fail here, not at link time, when the GL library found cannot provide the core functions the renderer
+# calls directly (a missing -dev package, a GLVND stub without its vendor library).
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LIBRARIES OpenGL::GL)
+check_cxx_source_compiles([[
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+int main() { glPixelStorei(GL_PACK_ALIGNMENT, 1); return glGetError() == GL_NO_ERROR ? 0 : 1; }]]
+  MATMESH_HAVE_GL)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(NOT MATMESH_HAVE_GL)
+  message(FATAL_ERROR "No OpenGL library links core GL functions (found: ${OPENGL_LIBRARIES}): install "
+          "libgl-dev and libopengl-dev (scripts/install-deps.sh), or configure with -DMATMESH_VIEWER=OFF")
+endif()
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -62,8 +76,14 @@ add_library(matmesh_app STATIC ${APP_SOURCES})
 target_compile_definitions(matmesh_app PUBLIC MATMESH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(matmesh_app PUBLIC matmesh_render matmesh_imgui_gl3 CLI11::CLI11 Threads::Threads)
 
+# The window's GL library must come after the static libraries that call GL on the link line: Debian's
+# toolchain links with --as-needed, which drops a shared library named before its first user (issue 18:
+# "undefined reference to glPixelStorei" on a bare machine). Named as the dependencies of one interface
+# target, CMake orders them as in the headless binary: every static library first, then libGL.
+add_library(matmesh_window INTERFACE)
+target_link_libraries(matmesh_window INTERFACE matmesh_app glfw OpenGL::GL)
 add_executable(matmesh-viewer app/main_window.cpp)
-target_link_libraries(matmesh-viewer PRIVATE matmesh_app glfw OpenGL::GL)
+target_link_libraries(matmesh-viewer PRIVATE matmesh_window)
 
 add_library(matmesh_headless STATIC headless/offscreen.cpp headless/session.cpp headless/shot.cpp)
 target_link_libraries(matmesh_headless PUBLIC matmesh_app PkgConfig::OSMESA)
