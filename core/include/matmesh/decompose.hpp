@@ -1,0 +1,124 @@
+// Decomposition of a region into three- and four-sided subdomains by means of its medial axis
+// transform: section 4.2.1 (projection of the branch points onto the boundary elements of their Voronoi
+// regions) and 4.2.2 (processing of badly shaped subdomains) of Gursoy & Patrikalakis (1992), the first
+// half of Algorithm 3. The result is the coarse mesh (super finite elements for p-version analysis) and
+// the skeleton the fine mesh is built on (mesh.hpp).
+//
+// The decomposition is a planar graph. Its vertices are the branch points of the axis and their feet on
+// the boundary elements; its edges are pieces of boundary elements, MA branches (or, where a processing
+// rule replaced part of the axis, straight segments) and ribs, the segments from a branch point to its
+// foot, normal to the element; its faces are the subdomains. Every subdomain lies in the Voronoi region
+// of one boundary element and is bounded by a piece of that element, at most two ribs and one far edge
+// (an MA branch or Voronoi edge): four sides, or three where a rib has length zero (the branch point is
+// on the boundary: a convex vertex) or where the element is a reflex vertex (all ribs meet there).
+#pragma once
+
+#include <matmesh/mat.hpp>
+
+#include <string>
+#include <vector>
+
+namespace matmesh {
+
+/// Parameters of the decomposition stage (4.2.2), with their defaults.
+struct DecomposeParams {
+  /// Ratio R of an MA branch's length to the largest radius function value on it below which the branch
+  /// is short (4.2.2: "e.g. R < 1/4"): merged with a terminal branch, or eliminated (Fig. 12).
+  double short_branch = 0.25;
+  /// Aspect ratio AR (longest MA side over the largest radius on the subdomain) above which a narrow
+  /// triangular subdomain is reshaped (Fig. 10) or removed (Fig. 11). 3 in the paper.
+  double max_aspect = 3.0;
+};
+
+/// A vertex of the decomposition: a branch point of the axis, or the foot of one on a boundary element.
+struct DecompositionVertex {
+  Vec2 position{0.0};
+  double r = 0.0;           // radius function (0 on the boundary)
+  int branch_point = -1;    // the axis's branch point, -1 for a foot or a vertex a rule made
+  int element = -1;         // a foot: the MAT element it lies on
+  bool operator==(const DecompositionVertex&) const = default;
+};
+
+/// An edge of the decomposition, from vertex v0 to v1.
+struct DecompositionEdge {
+  enum class Kind : unsigned char {
+    Boundary,  // a piece of MAT element `element` (a line or an arc) from parameter s0 to s1
+    Branch,    // a piece of MA branch `branch` (or Voronoi edge) from curve parameter s0 to s1
+    Segment,   // straight: a rib (from a branch point to its foot on `element`) or a piece of the
+               // approximate axis a processing rule made
+  };
+  Kind kind = Kind::Segment;
+  int v0 = -1, v1 = -1;
+  int element = -1;    // Boundary: the element; Segment as a rib: the element it is normal to
+  int branch = -1;     // Branch: the MA branch
+  double s0 = 0.0, s1 = 0.0;  // Boundary: 0..1 along a line, angle offset/sweep 0..1 along an arc;
+                              // Branch: MaBranch curve parameters t
+  bool rib = false;    // Segment: a rib
+  int left = -1, right = -1;  // subdomains on each side walking v0 → v1 (-1: outside the region)
+  bool operator==(const DecompositionEdge&) const = default;
+};
+
+/// A processing rule of 4.2.2 that changed a subdomain (bits of Subdomain::rules).
+enum class Rule : unsigned {
+  MergedShortBranch = 1u << 0,   // a short branch merged with the terminal branch it joins
+  EliminatedShortBranch = 1u << 1,  // a short branch between two junctions removed (Fig. 12)
+  MovedApex = 1u << 2,           // the apex of a narrow triangle of a short element moved (Fig. 10)
+  RemovedReflexRegion = 1u << 3, // a narrow region at a reflex vertex shrunk to a segment (Fig. 11)
+  MergedNarrowTriangle = 1u << 4,  // a narrow three-sided subdomain merged into its neighbour (4.2.1)
+};
+const char* ruleName(Rule r);
+
+/// A three- or four-sided subdomain. Its boundary, counter-clockwise (material on the left): `boundary`
+/// (along the element from foot a to foot b; -1 for a reflex vertex, whose feet coincide), `rib_b` (from
+/// foot b up to the far edge; -1 when of length zero), `far` (the far edge, walked from rib_b's end to
+/// rib_a's start: several edges where a rule replaced a branch by segments), `rib_a` (down to foot a;
+/// -1 when of length zero). Edges in `far` are walked v0 → v1 unless their index is stored as ~index.
+struct Subdomain {
+  int element = -1;   // the MAT element whose Voronoi region holds it
+  int branch = -1;    // the MA branch (or Voronoi edge) its far side lies on before any rule
+  int boundary = -1;  // edge index; -1 at a reflex vertex
+  int rib_a = -1, rib_b = -1;
+  std::vector<int> far;  // edge indices, ~index when walked v1 → v0
+  int sides = 4;      // 3 or 4
+  double length_scale = 0.0;  // the largest radius function value on it (at a constriction: the
+                              // radius at its initial branch point when smaller)
+  std::vector<int> neighbours;  // subdomains sharing an edge, ascending
+  unsigned rules = 0;  // Rule bits
+  bool operator==(const Subdomain&) const = default;
+};
+
+/// What the processing rules did, for --stats and the viewer.
+struct RuleCounts {
+  int merged_short_branches = 0;
+  int eliminated_short_branches = 0;
+  int moved_apexes = 0;
+  int removed_reflex_regions = 0;
+  int merged_narrow_triangles = 0;
+  bool operator==(const RuleCounts&) const = default;
+};
+
+struct Decomposition {
+  std::vector<DecompositionVertex> vertices;
+  std::vector<DecompositionEdge> edges;
+  std::vector<Subdomain> subdomains;
+  RuleCounts rules;
+  double tolerance = 0.0;  // absolute (the axis's)
+  std::string error;       // empty on success; otherwise what went wrong and where (the rest is empty)
+  bool operator==(const Decomposition&) const = default;
+};
+
+/// Decomposes the region of a medial axis (computed without error) into subdomains (4.2.1) and applies
+/// the processing rules (4.2.2). O(n) in the size of the axis. On an inconsistency the result carries
+/// `error` instead of a wrong decomposition.
+Decomposition decompose(const MedialAxis& axis, const DecomposeParams& params = {});
+
+/// Point of a decomposition edge at u in [0, 1] from v0 to v1 (curve parameter linear in u; exact on
+/// elements and branches).
+Vec2 edgePoint(const MedialAxis& axis, const Decomposition& d, const DecompositionEdge& e, double u);
+
+/// Invariants: index ranges, every subdomain's sides chained head to tail into a closed cycle of three or
+/// four sides, positive area, edges' left/right consistent with the subdomains using them, rib end
+/// points at their vertices, the subdomains' areas summing to the region's. Returns the problems found.
+std::vector<std::string> checkDecomposition(const MedialAxis& axis, const Decomposition& d);
+
+}  // namespace matmesh
