@@ -93,7 +93,8 @@ MeshQuality meshQuality(const Mesh& mesh);
 /// Radius ratio 2·r_in/r_circ of one triangle (0 for a degenerate one).
 double radiusRatio(Vec2 a, Vec2 b, Vec2 c);
 
-/// Invariants of a mesh of `shape` (the region the axis was computed from): no inverted or degenerate
+/// Invariants of a mesh of `shape` (the normalised region the axis was computed from, whose loops and
+/// elements the boundary edges name): no inverted or degenerate
 /// triangle, every interior edge in exactly two triangles and every edge in at most two, the boundary
 /// edges exactly the edges in one triangle, Euler characteristic 1 − holes, mesh area equal to the
 /// shape's (relative `area_tolerance`), every boundary node on the boundary (within `tolerance`,

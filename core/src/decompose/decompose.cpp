@@ -1,0 +1,280 @@
+// Decomposition of a region into three- and four-sided subdomains (Gursoy & Patrikalakis 1992, 4.2.1,
+// Algorithm 3's first half): every Voronoi region is cut by the ribs from the branch points on its
+// boundary to their projections (feet) on the region's boundary element, so that each piece of the
+// element faces exactly one MA branch. A reflex vertex maps all its branches onto itself: its region
+// becomes a fan of three-sided subdomains. A branch that is itself normal to the element at one of its
+// ends (the Voronoi edges at reflex and flat vertices) is a rib, not a subdomain's far side. The centre of
+// a convex arc, where a final branch point can sit, has no single foot: each branch arriving there
+// defines its own (the limit along the branch), and the sector between two of them is a three-sided
+// subdomain whose far side shrinks to the centre.
+//
+// The processing rules of 4.2.2 then reshape badly shaped subdomains (rules.cpp).
+#include <matmesh/decompose.hpp>
+
+#include "element_param.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace matmesh {
+
+const char* ruleName(Rule r) {
+  switch (r) {
+    case Rule::MergedShortBranch: return "merged short branch";
+    case Rule::EliminatedShortBranch: return "eliminated short branch";
+    case Rule::MovedApex: return "moved apex";
+    case Rule::RemovedReflexRegion: return "removed reflex region";
+    case Rule::MergedNarrowTriangle: return "merged narrow triangle";
+  }
+  return "?";
+}
+
+namespace {
+
+using detail::elementLength;
+using detail::elementPoint;
+using detail::footParam;
+
+class Builder {
+ public:
+  explicit Builder(const MedialAxis& axis) : axis_(axis) {
+    d_.tolerance = axis.tolerance;
+    bp_vertex_.assign(axis.branch_points.size(), -1);
+    branch_edge_.assign(axis.branches.size(), -1);
+  }
+
+  Decomposition run() {
+    for (const auto& b : axis_.branches) {
+      if (b.start < 0 || b.end < 0) return fail("closed MA branch (concentric circles) is not decomposed");
+    }
+    for (int region = 0; region < static_cast<int>(axis_.regions.size()); ++region) {
+      if (!addRegion(region)) return std::move(d_);
+    }
+    linkNeighbours();
+    return std::move(d_);
+  }
+
+ private:
+  const MedialAxis& axis_;
+  Decomposition d_;
+  std::vector<int> bp_vertex_;    // branch point -> vertex
+  std::vector<int> branch_edge_;  // MA branch -> edge (when it is a far side)
+  std::map<std::pair<int, int>, int> feet_;  // (branch point, element) -> foot vertex
+  std::map<std::pair<int, int>, int> ribs_;  // (upper vertex, foot vertex) -> rib edge
+
+  Decomposition fail(std::string why) {
+    Decomposition e;
+    e.tolerance = axis_.tolerance;
+    e.error = std::move(why);
+    return e;
+  }
+
+  int pointVertex(int bp) {
+    if (bp_vertex_[bp] < 0) {
+      const BranchPoint& p = axis_.branch_points[bp];
+      bp_vertex_[bp] = static_cast<int>(d_.vertices.size());
+      d_.vertices.push_back({p.position, p.h, bp, -1});
+    }
+    return bp_vertex_[bp];
+  }
+
+  // Where one end of a half-edge lands on the region's element: the parameter and the vertex there.
+  struct Foot {
+    double u = 0.0;
+    int vertex = -1;
+  };
+
+  // A convex arc's centre (a final branch point of radius = the arc's) has no foot of its own.
+  bool isPole(const MatElement& e, int bp) const {
+    return e.kind == MatElement::Kind::Arc && e.ccw &&
+           distance(axis_.branch_points[bp].position, e.center) <= 1e3 * axis_.tolerance;
+  }
+
+  // The foot of branch point `bp` (an end of half-edge `h`) on element `ei`, whose end points are the
+  // branch points `first` (u = 0) and `last` (u = 1).
+  Foot foot(int ei, int bp, const HalfEdge& h, int first, int last) {
+    const MatElement& e = axis_.elements[ei];
+    if (e.kind == MatElement::Kind::ReflexVertex) return {0.0, pointVertex(first)};
+    const Vec2 p = axis_.branch_points[bp].position;
+    Vec2 dir{0.0};
+    if (isPole(e, bp)) {
+      // The limit of the foot along the branch arriving at the centre: the direction from the centre
+      // to a point of the branch a little way off.
+      const MaBranch& b = axis_.branches[h.index];
+      const bool at_start = b.start == bp;
+      dir = b.pointAt(at_start ? 1e-3 : 1.0 - 1e-3) - e.center;
+      if (b.curve.kind == MaCurve::Kind::Line) dir = b.pointAt(at_start ? 1.0 : 0.0) - e.center;
+    }
+    const double u = footParam(e, p, dir);
+    const double len = elementLength(e, 0.0, 1.0);
+    const double snap = 1e3 * axis_.tolerance;
+    if (u * len <= snap) return {0.0, pointVertex(first)};
+    if ((1.0 - u) * len <= snap) return {1.0, pointVertex(last)};
+    // A foot in the element's interior belongs to this element alone; a pole has one per side.
+    const auto key = std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : bp, ei);
+    auto [it, inserted] = feet_.try_emplace(key, -1);
+    if (inserted) {
+      it->second = static_cast<int>(d_.vertices.size());
+      d_.vertices.push_back({elementPoint(e, u), 0.0, -1, ei});
+    }
+    return {u, it->second};
+  }
+
+  // The rib from vertex `upper` (a branch point) down to its foot `lower` on element `ei`.
+  int rib(int upper, int lower, int ei) {
+    auto [it, inserted] = ribs_.try_emplace({upper, lower}, -1);
+    if (inserted) {
+      it->second = static_cast<int>(d_.edges.size());
+      DecompositionEdge e;
+      e.kind = DecompositionEdge::Kind::Segment;
+      e.v0 = upper;
+      e.v1 = lower;
+      e.element = ei;
+      e.rib = true;
+      d_.edges.push_back(e);
+    }
+    return it->second;
+  }
+
+  int branchEdge(int branch) {
+    if (branch_edge_[branch] < 0) {
+      const MaBranch& b = axis_.branches[branch];
+      DecompositionEdge e;
+      e.kind = DecompositionEdge::Kind::Branch;
+      e.v0 = pointVertex(b.start);
+      e.v1 = pointVertex(b.end);
+      e.branch = branch;
+      e.s0 = b.t0;
+      e.s1 = b.t1;
+      branch_edge_[branch] = static_cast<int>(d_.edges.size());
+      d_.edges.push_back(e);
+    }
+    return branch_edge_[branch];
+  }
+
+  int boundaryEdge(int ei, const Foot& a, const Foot& b) {
+    DecompositionEdge e;
+    e.kind = DecompositionEdge::Kind::Boundary;
+    e.v0 = a.vertex;
+    e.v1 = b.vertex;
+    e.element = ei;
+    e.s0 = a.u;
+    e.s1 = b.u;
+    d_.edges.push_back(e);
+    return static_cast<int>(d_.edges.size()) - 1;
+  }
+
+  // Sets the subdomain on the left or right of edge `edge` walked forward (true) or backward.
+  void attach(int edge, bool forward, int s) {
+    DecompositionEdge& e = d_.edges[edge];
+    int& side = forward ? e.left : e.right;
+    side = s;
+  }
+
+  double radiusAt(int vertex) const { return d_.vertices[vertex].r; }
+
+  // One subdomain: boundary a → b, rib b → top_b, far side top_b → top_a (edge `far`, or none: an
+  // apex), rib top_a → a.
+  void addSubdomain(int ei, int branch, const Foot& a, const Foot& b, int top_a, int top_b, int far,
+                    bool far_forward) {
+    const MatElement& e = axis_.elements[ei];
+    Subdomain s;
+    s.element = ei;
+    s.branch = branch;
+    const int index = static_cast<int>(d_.subdomains.size());
+    if (e.kind != MatElement::Kind::ReflexVertex) {
+      s.boundary = boundaryEdge(ei, a, b);
+      attach(s.boundary, true, index);
+    }
+    if (top_b != b.vertex) {
+      s.rib_b = rib(top_b, b.vertex, ei);
+      attach(s.rib_b, false, index);
+    }
+    if (far >= 0) {
+      s.far.push_back(far_forward ? far : ~far);
+      attach(far, far_forward, index);
+    }
+    if (top_a != a.vertex) {
+      s.rib_a = rib(top_a, a.vertex, ei);
+      attach(s.rib_a, true, index);
+    }
+    s.sides = 1 + (s.rib_a >= 0) + (s.rib_b >= 0) + (far >= 0);
+    if (e.kind == MatElement::Kind::ReflexVertex) s.sides = 3;
+    s.length_scale = std::max({radiusAt(top_a), radiusAt(top_b)});
+    d_.subdomains.push_back(std::move(s));
+  }
+
+  bool addRegion(int region) {
+    const VoronoiRegion& vr = axis_.regions[region];
+    const HalfEdge& eh = axis_.half_edges[vr.half_edge];
+    const int ei = eh.index;
+    const MatElement& e = axis_.elements[ei];
+    const bool reflex = e.kind == MatElement::Kind::ReflexVertex;
+    const int first = eh.origin, last = eh.target;
+    pointVertex(first);
+    pointVertex(last);
+    // Walk the branches from the element's end back to its start; feet run from u = 1 down to 0.
+    Foot previous_foot{1.0, pointVertex(last)};
+    size_t steps = 0;
+    for (int h = eh.next; h != vr.half_edge; h = axis_.half_edges[h].next) {
+      if (++steps > axis_.half_edges.size()) {
+        d_ = fail("Voronoi region of element " + std::to_string(ei) + " does not close");
+        return false;
+      }
+      const HalfEdge& he = axis_.half_edges[h];
+      const Foot b = foot(ei, he.origin, he, first, last);
+      const Foot a = foot(ei, he.target, he, first, last);
+      const int top_b = pointVertex(he.origin), top_a = pointVertex(he.target);
+      // A pole between the previous half-edge and this one: the sector of the arc between their feet.
+      if (!reflex && previous_foot.vertex != b.vertex && b.u < previous_foot.u) {
+        addSubdomain(ei, -1, b, previous_foot, top_b, top_b, -1, true);
+      }
+      previous_foot = a;
+      const bool degenerate = reflex ? (top_a == a.vertex || top_b == b.vertex)
+                                     : (a.vertex == b.vertex || top_a == b.vertex || top_b == a.vertex);
+      if (degenerate) continue;  // the branch is a rib (normal to the element at one of its ends)
+      if (a.u > b.u) {
+        d_ = fail("feet out of order in the Voronoi region of element " + std::to_string(ei) + " near (" +
+                  std::to_string(axis_.branch_points[he.target].position.x) + ", " +
+                  std::to_string(axis_.branch_points[he.target].position.y) + ")");
+        return false;
+      }
+      const int far = branchEdge(he.index);
+      const bool forward = d_.edges[far].v0 == top_b;
+      addSubdomain(ei, he.index, a, b, top_a, top_b, far, forward);
+    }
+    if (!reflex && previous_foot.vertex != pointVertex(first) && previous_foot.u > 0.0) {
+      d_ = fail("Voronoi region of element " + std::to_string(ei) + " does not reach its start");
+      return false;
+    }
+    return true;
+  }
+
+  void linkNeighbours() {
+    for (const auto& e : d_.edges) {
+      if (e.left < 0 || e.right < 0) continue;
+      d_.subdomains[e.left].neighbours.push_back(e.right);
+      d_.subdomains[e.right].neighbours.push_back(e.left);
+    }
+    for (auto& s : d_.subdomains) {
+      std::sort(s.neighbours.begin(), s.neighbours.end());
+      s.neighbours.erase(std::unique(s.neighbours.begin(), s.neighbours.end()), s.neighbours.end());
+    }
+  }
+};
+
+}  // namespace
+
+Decomposition decompose(const MedialAxis& axis, const DecomposeParams& params) {
+  if (!axis.error.empty()) {
+    Decomposition d;
+    d.error = "medial axis has an error: " + axis.error;
+    return d;
+  }
+  (void)params;
+  return Builder(axis).run();
+}
+
+}  // namespace matmesh

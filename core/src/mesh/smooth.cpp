@@ -1,0 +1,152 @@
+// Mesh improvement (Gursoy & Patrikalakis 1992, 4.1 and 4.2.4: "an iterative process in which the
+// position of an interior node is incrementally changed by averaging its coordinates and the
+// coordinates of all adjacent nodes"), guarded so that it never makes things worse: a node's move is
+// kept only when no incident triangle inverts and the worst incident radius ratio does not drop. Each
+// pass first flips the edges between two triangles of the same subdomain that are not locally Delaunay
+// (the strips' diagonals are chosen one strip at a time; a flip across a strip's side evens out their
+// differing node counts), so the mesh stays conforming along the subdomains' sides and every triangle
+// stays in its subdomain.
+#include "mesh_internal.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace matmesh::detail {
+
+namespace {
+
+// Neighbour across edge k (nodes k, k+1) of every triangle, -1 on the mesh boundary.
+std::vector<std::array<int, 3>> triangleNeighbours(const Mesh& mesh) {
+  struct Side {
+    int a, b, triangle, k;
+  };
+  std::vector<Side> sides;
+  sides.reserve(3 * mesh.triangles.size());
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+      sides.push_back({std::min(a, b), std::max(a, b), t, k});
+    }
+  }
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& x, const Side& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  std::vector<std::array<int, 3>> nbr(mesh.triangles.size(), {-1, -1, -1});
+  for (size_t i = 0; i + 1 < sides.size(); ++i) {
+    if (sides[i].a == sides[i + 1].a && sides[i].b == sides[i + 1].b) {
+      nbr[sides[i].triangle][sides[i].k] = sides[i + 1].triangle;
+      nbr[sides[i + 1].triangle][sides[i + 1].k] = sides[i].triangle;
+      ++i;
+    }
+  }
+  return nbr;
+}
+
+int sideOf(const std::array<int, 3>& nbr, int t) {
+  for (int k = 0; k < 3; ++k)
+    if (nbr[k] == t) return k;
+  return -1;
+}
+
+// The angle at `apex` of the triangle (apex, p, q).
+double angleAt(Vec2 apex, Vec2 p, Vec2 q) {
+  const Vec2 u = p - apex, v = q - apex;
+  return std::atan2(std::abs(cross(u, v)), dot(u, v));
+}
+
+// Flips the edges inside subdomains that are not locally Delaunay (opposite angles summing to more
+// than π), until none is left or `rounds` sweeps have run. Returns the number of flips.
+int flipEdges(Mesh& mesh, int rounds) {
+  auto nbr = triangleNeighbours(mesh);
+  auto& tris = mesh.triangles;
+  int flips = 0;
+  for (int round = 0; round < rounds; ++round) {
+    int this_round = 0;
+    for (int t = 0; t < static_cast<int>(tris.size()); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const int u = nbr[t][k];
+        if (u < 0 || u < t || mesh.triangle_subdomain[u] != mesh.triangle_subdomain[t]) continue;
+        const int a = tris[t][k], b = tris[t][(k + 1) % 3], c = tris[t][(k + 2) % 3];
+        const int m = sideOf(nbr[u], t);
+        const int d = tris[u][(m + 2) % 3];
+        const Vec2 pa = mesh.nodes[a], pb = mesh.nodes[b], pc = mesh.nodes[c], pd = mesh.nodes[d];
+        if (angleAt(pc, pa, pb) + angleAt(pd, pb, pa) <= kPi + 1e-9) continue;
+        if (!(cross(pd - pa, pc - pa) > 0) || !(cross(pb - pd, pc - pd) > 0)) continue;  // not convex
+        const int n_ad = nbr[u][(m + 1) % 3], n_db = nbr[u][(m + 2) % 3];
+        const int n_bc = nbr[t][(k + 1) % 3], n_ca = nbr[t][(k + 2) % 3];
+        tris[t] = {a, d, c};
+        tris[u] = {d, b, c};
+        nbr[t] = {n_ad, u, n_ca};
+        nbr[u] = {n_db, n_bc, t};
+        if (n_ad >= 0) nbr[n_ad][sideOf(nbr[n_ad], u)] = t;
+        if (n_bc >= 0) nbr[n_bc][sideOf(nbr[n_bc], t)] = u;
+        ++this_round;
+        break;  // triangle t changed: its other edges are looked at in the next round
+      }
+    }
+    flips += this_round;
+    if (this_round == 0) break;
+  }
+  return flips;
+}
+
+// Node → incident triangles, compressed.
+struct Incidence {
+  std::vector<int> start, triangles;
+};
+Incidence incidence(const Mesh& mesh) {
+  Incidence inc;
+  inc.start.assign(mesh.nodes.size() + 1, 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) inc.start[v + 1]++;
+  for (size_t i = 1; i < inc.start.size(); ++i) inc.start[i] += inc.start[i - 1];
+  inc.triangles.resize(inc.start.back());
+  std::vector<int> fill(inc.start.begin(), inc.start.end() - 1);
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t)
+    for (int v : mesh.triangles[t]) inc.triangles[fill[v]++] = t;
+  return inc;
+}
+
+double worstAround(const Mesh& mesh, const Incidence& inc, int v, Vec2 at) {
+  double worst = 1.0;
+  for (int i = inc.start[v]; i < inc.start[v + 1]; ++i) {
+    const auto& t = mesh.triangles[inc.triangles[i]];
+    Vec2 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = t[k] == v ? at : mesh.nodes[t[k]];
+    if (!(cross(p[1] - p[0], p[2] - p[0]) > 0)) return -1.0;
+    worst = std::min(worst, radiusRatio(p[0], p[1], p[2]));
+  }
+  return worst;
+}
+
+// One sweep of guarded Laplacian smoothing over the free nodes.
+void laplacian(Mesh& mesh, const std::vector<NodeFreedom>& freedom) {
+  const Incidence inc = incidence(mesh);
+  for (int v = 0; v < static_cast<int>(mesh.nodes.size()); ++v) {
+    if (freedom[v] != NodeFreedom::Free || inc.start[v] == inc.start[v + 1]) continue;
+    // The mean of the neighbours, each counted once per incident triangle edge (twice inside).
+    Vec2 sum{0.0};
+    int count = 0;
+    for (int i = inc.start[v]; i < inc.start[v + 1]; ++i) {
+      for (int w : mesh.triangles[inc.triangles[i]]) {
+        if (w == v) continue;
+        sum += mesh.nodes[w];
+        ++count;
+      }
+    }
+    const Vec2 target = sum / static_cast<double>(count);
+    const double before = worstAround(mesh, inc, v, mesh.nodes[v]);
+    if (worstAround(mesh, inc, v, target) >= before) mesh.nodes[v] = target;
+  }
+}
+
+}  // namespace
+
+void improveMesh(Mesh& mesh, const std::vector<NodeFreedom>& freedom, int passes) {
+  for (int pass = 0; pass < passes; ++pass) {
+    flipEdges(mesh, 8);
+    laplacian(mesh, freedom);
+  }
+  if (passes > 0) flipEdges(mesh, 8);
+}
+
+}  // namespace matmesh::detail
