@@ -69,23 +69,41 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
   const long euler = v_count - static_cast<long>(edges) + static_cast<long>(nt);
   if (euler != 1 - static_cast<long>(shape.holes.size()))
     report("Euler characteristic ", euler, ", expected ", 1 - static_cast<long>(shape.holes.size()));
-  const double expected = shape.area();
-  if (std::abs(area - expected) > area_tolerance * std::abs(expected))
-    report("mesh area ", area, ", the region's is ", expected);
+  // The shape's element a boundary edge names, or null when there is none.
+  auto elementOf = [&](const MeshBoundaryEdge& e) -> const Element* {
+    if (e.loop < 0 || e.loop > static_cast<int>(shape.holes.size())) return nullptr;
+    const Loop& loop = e.loop == 0 ? shape.outer : shape.holes[e.loop - 1];
+    if (e.element < 0 || e.element >= static_cast<int>(loop.elements.size())) return nullptr;
+    return &loop.elements[e.element];
+  };
+  // The triangles must cover exactly the polygon of the boundary edges, and that polygon differs from
+  // the region only by the segments between the chords and the arcs they cut.
+  double polygon = 0.0, chord_error = 0.0;
   for (const auto& e : mesh.boundary) {
+    if (e.a < 0 || e.a >= n || e.b < 0 || e.b >= n) continue;
+    polygon += 0.5 * cross(mesh.nodes[e.a], mesh.nodes[e.b]);
+    const Element* el = elementOf(e);
+    if (const Arc* arc = el ? std::get_if<Arc>(el) : nullptr) {
+      const double half = std::min(1.0, 0.5 * distance(mesh.nodes[e.a], mesh.nodes[e.b]) / arc->radius);
+      const double theta = 2 * std::asin(half);
+      chord_error += 0.5 * arc->radius * arc->radius * (theta - std::sin(theta));
+    }
+  }
+  const double expected = shape.area();
+  if (std::abs(area - polygon) > area_tolerance * std::abs(expected))
+    report("mesh area ", area, ", the boundary polygon's is ", polygon);
+  if (std::abs(polygon - expected) > area_tolerance * std::abs(expected) + 1.000001 * chord_error)
+    report("mesh area ", area, ", the region's is ", expected, " (chord error at most ", chord_error, ")");
+  for (const auto& e : mesh.boundary) {
+    const Element* el = elementOf(e);
+    if (!el) {
+      report("boundary edge ", e.a, "-", e.b, " names element ", e.element, " of loop ", e.loop,
+             ", which does not exist");
+      continue;
+    }
     for (int k : {e.a, e.b}) {
       if (k < 0 || k >= n) continue;
-      const Vec2 p = mesh.nodes[k];
-      if (e.loop < 0 || e.loop > static_cast<int>(shape.holes.size())) {
-        report("boundary edge on loop ", e.loop, ", which does not exist");
-        break;
-      }
-      const Loop& loop = e.loop == 0 ? shape.outer : shape.holes[e.loop - 1];
-      if (e.element < 0 || e.element >= static_cast<int>(loop.elements.size())) {
-        report("boundary edge on element ", e.element, " of loop ", e.loop, ", which does not exist");
-        break;
-      }
-      const double off = distanceTo(loop.elements[e.element], p);
+      const double off = distanceTo(*el, mesh.nodes[k]);
       if (off > tolerance) report("boundary node ", k, " is ", off, " off element ", e.element, " of loop ", e.loop);
     }
   }
