@@ -28,6 +28,11 @@ struct DecomposeParams {
   /// Aspect ratio AR (longest MA side over the largest radius on the subdomain) above which a narrow
   /// triangular subdomain is reshaped (Fig. 10) or removed (Fig. 11). 3 in the paper.
   double max_aspect = 3.0;
+  /// Merge narrow pieces of a Voronoi region into their neighbours (4.2.1). A merged subdomain faces
+  /// several edges of the axis while the subdomains across them may not be merged alike, which the
+  /// fine mesh handles (its nodes are shared edge by edge) but a coarse mesh of one second-order cell per
+  /// subdomain cannot: the coarse mesh is made without it.
+  bool merge_narrow = true;
 };
 
 /// A vertex of the decomposition: a branch point of the axis, or the foot of one on a boundary element.

@@ -12,6 +12,7 @@
 #include <matmesh/decompose.hpp>
 
 #include "element_param.hpp"
+#include "piece.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,12 +35,14 @@ const char* ruleName(Rule r) {
 namespace {
 
 using detail::elementLength;
+using detail::Foot;
+using detail::Piece;
 using detail::elementPoint;
 using detail::footParam;
 
 class Builder {
  public:
-  explicit Builder(const MedialAxis& axis) : axis_(axis) {
+  Builder(const MedialAxis& axis, const DecomposeParams& params) : axis_(axis), params_(params) {
     d_.tolerance = axis.tolerance;
     bp_vertex_.assign(axis.branch_points.size(), -1);
     branch_edge_.assign(axis.branches.size(), -1);
@@ -58,6 +61,7 @@ class Builder {
 
  private:
   const MedialAxis& axis_;
+  const DecomposeParams& params_;
   Decomposition d_;
   std::vector<int> bp_vertex_;    // branch point -> vertex
   std::vector<int> branch_edge_;  // MA branch -> edge (when it is a far side)
@@ -79,12 +83,6 @@ class Builder {
     }
     return bp_vertex_[bp];
   }
-
-  // Where one end of a half-edge lands on the region's element: the parameter and the vertex there.
-  struct Foot {
-    double u = 0.0;
-    int vertex = -1;
-  };
 
   // A convex arc's centre (a final branch point of radius = the arc's) has no foot of its own.
   bool isPole(const MatElement& e, int bp) const {
@@ -175,34 +173,37 @@ class Builder {
 
   double radiusAt(int vertex) const { return d_.vertices[vertex].r; }
 
-  // One subdomain: boundary a → b, rib b → top_b, far side top_b → top_a (edge `far`, or none: an
-  // apex), rib top_a → a.
-  void addSubdomain(int ei, int branch, const Foot& a, const Foot& b, int top_a, int top_b, int far,
-                    bool far_forward) {
+  // One subdomain from its piece: boundary a → b, rib b → top_b, far side top_b → top_a, rib top_a → a.
+  void addSubdomain(int ei, const Piece& p) {
     const MatElement& e = axis_.elements[ei];
     Subdomain s;
     s.element = ei;
-    s.branch = branch;
+    s.branch = p.branch;
+    s.rules = p.rules;
     const int index = static_cast<int>(d_.subdomains.size());
     if (e.kind != MatElement::Kind::ReflexVertex) {
-      s.boundary = boundaryEdge(ei, a, b);
+      s.boundary = boundaryEdge(ei, p.a, p.b);
       attach(s.boundary, true, index);
     }
-    if (top_b != b.vertex) {
-      s.rib_b = rib(top_b, b.vertex, ei);
+    if (p.top_b != p.b.vertex) {
+      s.rib_b = rib(p.top_b, p.b.vertex, ei);
       attach(s.rib_b, false, index);
     }
-    if (far >= 0) {
-      s.far.push_back(far_forward ? far : ~far);
-      attach(far, far_forward, index);
+    s.length_scale = std::max(radiusAt(p.top_a), radiusAt(p.top_b));
+    for (int f : p.far) {
+      const int edge = f >= 0 ? f : ~f;
+      attach(edge, f >= 0, index);
+      s.length_scale = std::max({s.length_scale, radiusAt(d_.edges[edge].v0), radiusAt(d_.edges[edge].v1)});
     }
-    if (top_a != a.vertex) {
-      s.rib_a = rib(top_a, a.vertex, ei);
+    s.far = p.far;
+    if (p.top_a != p.a.vertex) {
+      s.rib_a = rib(p.top_a, p.a.vertex, ei);
       attach(s.rib_a, true, index);
     }
-    s.sides = 1 + (s.rib_a >= 0) + (s.rib_b >= 0) + (far >= 0);
-    if (e.kind == MatElement::Kind::ReflexVertex) s.sides = 3;
-    s.length_scale = std::max({radiusAt(top_a), radiusAt(top_b)});
+    // The far side counts as one side, except where it alone closes a triangle over the boundary.
+    const int ribs = (s.rib_a >= 0) + (s.rib_b >= 0);
+    const int far_sides = p.far.empty() ? 0 : (ribs == 0 && p.far.size() >= 2 ? 2 : 1);
+    s.sides = e.kind == MatElement::Kind::ReflexVertex ? 3 : 1 + ribs + far_sides;
     d_.subdomains.push_back(std::move(s));
   }
 
@@ -215,6 +216,7 @@ class Builder {
     const int first = eh.origin, last = eh.target;
     pointVertex(first);
     pointVertex(last);
+    std::vector<Piece> pieces;
     // Walk the branches from the element's end back to its start; feet run from u = 1 down to 0.
     Foot previous_foot{1.0, pointVertex(last)};
     size_t steps = 0;
@@ -229,7 +231,7 @@ class Builder {
       const int top_b = pointVertex(he.origin), top_a = pointVertex(he.target);
       // A pole between the previous half-edge and this one: the sector of the arc between their feet.
       if (!reflex && previous_foot.vertex != b.vertex && b.u < previous_foot.u) {
-        addSubdomain(ei, -1, b, previous_foot, top_b, top_b, -1, true);
+        pieces.push_back({b, previous_foot, top_b, top_b, {}, -1, 0});
       }
       previous_foot = a;
       const bool degenerate = reflex ? (top_a == a.vertex || top_b == b.vertex)
@@ -242,13 +244,14 @@ class Builder {
         return false;
       }
       const int far = branchEdge(he.index);
-      const bool forward = d_.edges[far].v0 == top_b;
-      addSubdomain(ei, he.index, a, b, top_a, top_b, far, forward);
+      pieces.push_back({a, b, top_a, top_b, {d_.edges[far].v0 == top_b ? far : ~far}, he.index, 0});
     }
     if (!reflex && previous_foot.vertex != pointVertex(first) && previous_foot.u > 0.0) {
       d_ = fail("Voronoi region of element " + std::to_string(ei) + " does not reach its start");
       return false;
     }
+    if (params_.merge_narrow) detail::mergeNarrowPieces(axis_, d_, ei, params_, pieces, d_.rules);
+    for (const Piece& p : pieces) addSubdomain(ei, p);
     return true;
   }
 
@@ -273,8 +276,7 @@ Decomposition decompose(const MedialAxis& axis, const DecomposeParams& params) {
     d.error = "medial axis has an error: " + axis.error;
     return d;
   }
-  (void)params;
-  return Builder(axis).run();
+  return Builder(axis, params).run();
 }
 
 }  // namespace matmesh

@@ -4,6 +4,7 @@
 
 #include <matmesh/mesh.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace matmesh::detail {
@@ -13,19 +14,41 @@ namespace matmesh::detail {
 /// max_size, then graded so that it grows by at most grading − 1 per unit of distance along the edges.
 std::vector<double> vertexSpacing(const Decomposition& d, const MeshParams& params);
 
-/// Where a node may move: fixed (boundary, branch points, interface edges) or free inside its subdomain.
-enum class NodeFreedom : unsigned char { Fixed, Free };
+/// Where a node may move: nowhere (branch points, corners), anywhere inside its subdomain, or along the
+/// decomposition edge it lies on (a rib, a far side, a piece of the boundary element), between its
+/// neighbours on that edge, so every triangle stays in its subdomain and boundary nodes on the boundary.
+enum class NodeFreedom : unsigned char { Fixed, Free, Slide };
 
-/// Improves the triangles in place without changing the boundary or any node marked Fixed: `passes`
-/// rounds of edge flips between two triangles of the same subdomain (where the flip makes the larger of
-/// their largest angles smaller) and guarded Laplacian smoothing of the free nodes (a move is kept only
-/// if no incident triangle inverts and the worst incident radius ratio does not drop). Linear per pass.
-void improveMesh(Mesh& mesh, const std::vector<NodeFreedom>& freedom, int passes);
+/// A sliding node: its edge, its parameter u on it (edgePoint's), and its neighbours along the edge.
+struct Slide {
+  int edge = -1;
+  double u = 0.0;
+  int prev = -1, next = -1;
+};
+
+/// How every node of a mesh being built may move.
+struct NodeMotion {
+  std::vector<NodeFreedom> freedom;
+  std::vector<Slide> slide;  // per node, meaningful where freedom is Slide
+  void add(NodeFreedom f, Slide s = {}) {
+    freedom.push_back(f);
+    slide.push_back(s);
+  }
+};
+
+/// The point at parameter u of decomposition edge `edge` (edgePoint).
+using EdgeCurve = std::function<Vec2(int edge, double u)>;
+
+/// Improves the triangles in place without changing the boundary or any Fixed node: `passes` rounds of
+/// edge flips between two triangles of the same subdomain (where they are not locally Delaunay) and
+/// guarded Laplacian smoothing of the free and sliding nodes (a move is kept only if no incident
+/// triangle inverts and the worst incident radius ratio does not drop). Linear per pass.
+void improveMesh(Mesh& mesh, NodeMotion& motion, int passes, const EdgeCurve& curve);
 
 /// Conforming longest-edge bisection (Rivara) of the triangles near the targets until their longest
 /// edges are at most each target's factor times the spacing they had. New boundary nodes lie on the
 /// boundary elements (arcs: on the circle).
-void refineMesh(const MedialAxis& axis, Mesh& mesh, std::vector<NodeFreedom>& freedom,
+void refineMesh(const MedialAxis& axis, Mesh& mesh, NodeMotion& motion,
                 const std::vector<RefineTarget>& targets);
 
 /// Largest interior angle of a triangle, radians.

@@ -24,8 +24,8 @@ uint64_t edgeKey(int a, int b) {
 
 class Bisector {
  public:
-  Bisector(const MedialAxis& axis, Mesh& mesh, std::vector<NodeFreedom>& freedom)
-      : axis_(axis), mesh_(mesh), freedom_(freedom) {
+  Bisector(const MedialAxis& axis, Mesh& mesh, NodeMotion& motion)
+      : axis_(axis), mesh_(mesh), motion_(motion) {
     buildNeighbours();
     for (int i = 0; i < static_cast<int>(mesh_.boundary.size()); ++i)
       boundary_[edgeKey(mesh_.boundary[i].a, mesh_.boundary[i].b)] = i;
@@ -49,7 +49,7 @@ class Bisector {
  private:
   const MedialAxis& axis_;
   Mesh& mesh_;
-  std::vector<NodeFreedom>& freedom_;
+  NodeMotion& motion_;
   std::vector<std::array<int, 3>> nbr_;
   std::unordered_map<uint64_t, int> boundary_;
   std::map<std::pair<int, int>, std::vector<int>> elements_;
@@ -138,9 +138,9 @@ class Bisector {
     const int m = static_cast<int>(mesh_.nodes.size());
     mesh_.nodes.push_back(mid);
     const bool inside = u >= 0 && mesh_.triangle_subdomain[u] == mesh_.triangle_subdomain[t];
-    freedom_.push_back(inside && freedom_[a] == NodeFreedom::Free && freedom_[b] == NodeFreedom::Free
-                           ? NodeFreedom::Free
-                           : NodeFreedom::Fixed);
+    // An edge between two triangles of one subdomain is inside it: its midpoint moves freely. One on a
+    // subdomain's side stays (it is on the chord of the side, not on the side itself).
+    motion_.add(inside ? NodeFreedom::Free : NodeFreedom::Fixed);
     const int n_bc = nbr_[t][(k + 1) % 3];
     // t = (a, m, c), t2 = (m, b, c)
     const int t2 = addTriangle({m, b, c}, t);
@@ -257,9 +257,9 @@ class TargetZone {
 
 }  // namespace
 
-void refineMesh(const MedialAxis& axis, Mesh& mesh, std::vector<NodeFreedom>& freedom,
+void refineMesh(const MedialAxis& axis, Mesh& mesh, NodeMotion& motion,
                 const std::vector<RefineTarget>& targets) {
-  Bisector bisector(axis, mesh, freedom);
+  Bisector bisector(axis, mesh, motion);
   for (const RefineTarget& target : targets) {
     const TargetZone zone(mesh, target);
     const double limit = target.factor * zone.spacing(bisector);

@@ -118,11 +118,14 @@ double worstAround(const Mesh& mesh, const Incidence& inc, int v, Vec2 at) {
   return worst;
 }
 
-// One sweep of guarded Laplacian smoothing over the free nodes.
-void laplacian(Mesh& mesh, const std::vector<NodeFreedom>& freedom) {
+// One sweep of guarded Laplacian smoothing over the free nodes, and of the sliding ones along their
+// edges: a sliding node goes to where the tangent of its edge brings it nearest the neighbours' mean,
+// never past half-way to a neighbour on the edge.
+void laplacian(Mesh& mesh, NodeMotion& motion, const EdgeCurve& curve) {
   const Incidence inc = incidence(mesh);
   for (int v = 0; v < static_cast<int>(mesh.nodes.size()); ++v) {
-    if (freedom[v] != NodeFreedom::Free || inc.start[v] == inc.start[v + 1]) continue;
+    const NodeFreedom freedom = motion.freedom[v];
+    if (freedom == NodeFreedom::Fixed || inc.start[v] == inc.start[v + 1]) continue;
     // The mean of the neighbours, each counted once per incident triangle edge (twice inside).
     Vec2 sum{0.0};
     int count = 0;
@@ -133,18 +136,36 @@ void laplacian(Mesh& mesh, const std::vector<NodeFreedom>& freedom) {
         ++count;
       }
     }
-    const Vec2 target = sum / static_cast<double>(count);
+    Vec2 target = sum / static_cast<double>(count);
+    double u = 0.0;
+    if (freedom == NodeFreedom::Slide) {
+      Slide& s = motion.slide[v];
+      auto paramOf = [&](int w, double end) {
+        return motion.freedom[w] == NodeFreedom::Slide && motion.slide[w].edge == s.edge ? motion.slide[w].u : end;
+      };
+      const double lo = paramOf(s.prev, 0.0), hi = paramOf(s.next, 1.0);
+      const double delta = 1e-3 * (hi - lo);
+      const Vec2 tangent = (curve(s.edge, s.u + delta) - curve(s.edge, s.u - delta)) / (2 * delta);
+      const double t2 = dot(tangent, tangent);
+      if (!(t2 > 0)) continue;
+      u = s.u + dot(target - mesh.nodes[v], tangent) / t2;
+      u = std::clamp(u, s.u - 0.5 * (s.u - lo), s.u + 0.5 * (hi - s.u));
+      target = curve(s.edge, u);
+    }
     const double before = worstAround(mesh, inc, v, mesh.nodes[v]);
-    if (worstAround(mesh, inc, v, target) >= before) mesh.nodes[v] = target;
+    if (worstAround(mesh, inc, v, target) >= before) {
+      mesh.nodes[v] = target;
+      if (freedom == NodeFreedom::Slide) motion.slide[v].u = u;
+    }
   }
 }
 
 }  // namespace
 
-void improveMesh(Mesh& mesh, const std::vector<NodeFreedom>& freedom, int passes) {
+void improveMesh(Mesh& mesh, NodeMotion& motion, int passes, const EdgeCurve& curve) {
   for (int pass = 0; pass < passes; ++pass) {
     flipEdges(mesh, 8);
-    laplacian(mesh, freedom);
+    laplacian(mesh, motion, curve);
   }
   if (passes > 0) flipEdges(mesh, 8);
 }

@@ -21,6 +21,7 @@ namespace matmesh {
 namespace {
 
 using detail::NodeFreedom;
+using detail::Slide;
 
 // Fractions in [0, 1] of the n + 1 nodes of n segments along a length over which the spacing goes
 // linearly from h0 to h1 (equal increments of ∫ ds / h).
@@ -57,8 +58,9 @@ class StripMesher {
 
   Mesh run() {
     for (int s = 0; s < static_cast<int>(d_.subdomains.size()); ++s) meshSubdomain(s);
-    detail::improveMesh(mesh_, freedom_, params_.smooth);
-    if (!params_.refine.empty()) detail::refineMesh(axis_, mesh_, freedom_, params_.refine);
+    detail::improveMesh(mesh_, motion_, params_.smooth,
+                        [this](int edge, double u) { return edgePoint(axis_, d_, d_.edges[edge], u); });
+    if (!params_.refine.empty()) detail::refineMesh(axis_, mesh_, motion_, params_.refine);
     return std::move(mesh_);
   }
 
@@ -68,7 +70,7 @@ class StripMesher {
   const MeshParams& params_;
   std::vector<double> h_;  // spacing per decomposition vertex
   Mesh mesh_;
-  std::vector<NodeFreedom> freedom_;
+  detail::NodeMotion motion_;
   std::vector<int> vertex_node_;
   // Nodes of a rib or far side from v0 to v1, with the spacing at each.
   struct EdgeNodes {
@@ -77,9 +79,9 @@ class StripMesher {
   };
   std::vector<EdgeNodes> edge_nodes_;
 
-  int addNode(Vec2 p, NodeFreedom f) {
+  int addNode(Vec2 p, NodeFreedom f, Slide slide = {}) {
     mesh_.nodes.push_back(p);
-    freedom_.push_back(f);
+    motion_.add(f, slide);
     return static_cast<int>(mesh_.nodes.size()) - 1;
   }
 
@@ -89,7 +91,8 @@ class StripMesher {
   }
 
   // Nodes along an edge at the graded spacing between its end vertices' (by arc length).
-  EdgeNodes spacedNodes(const DecompositionEdge& e) {
+  EdgeNodes spacedNodes(int edge) {
+    const DecompositionEdge& e = d_.edges[edge];
     const bool curved = e.kind != DecompositionEdge::Kind::Segment &&
                         !(e.kind == DecompositionEdge::Kind::Branch &&
                           axis_.branches[e.branch].curve.kind == MaCurve::Kind::Line) &&
@@ -115,16 +118,20 @@ class StripMesher {
       const size_t k0 = std::min(std::max<size_t>(k, 1), length.size() - 1) - 1;
       const double span = length[k0 + 1] - length[k0];
       const double u = (k0 + (span > 0 ? (target - length[k0]) / span : 0.0)) / samples;
-      out.nodes.push_back(addNode(edgePoint(axis_, d_, e, u), NodeFreedom::Fixed));
+      out.nodes.push_back(addNode(edgePoint(axis_, d_, e, u), NodeFreedom::Slide, {edge, u}));
       out.spacing.push_back(h0 + f[i] * (h1 - h0));
     }
     out.nodes.push_back(vertexNode(e.v1));
     out.spacing.push_back(h1);
+    for (size_t i = 1; i + 1 < out.nodes.size(); ++i) {
+      motion_.slide[out.nodes[i]].prev = out.nodes[i - 1];
+      motion_.slide[out.nodes[i]].next = out.nodes[i + 1];
+    }
     return out;
   }
 
   const EdgeNodes& edgeNodes(int edge) {
-    if (edge_nodes_[edge].nodes.empty()) edge_nodes_[edge] = spacedNodes(d_.edges[edge]);
+    if (edge_nodes_[edge].nodes.empty()) edge_nodes_[edge] = spacedNodes(edge);
     return edge_nodes_[edge];
   }
 
@@ -297,6 +304,17 @@ class StripMesher {
     }
     columns.push_back(last);
     for (size_t c = 0; c + 1 < columns.size(); ++c) strip(columns[c], columns[c + 1], s);
+    if (!reflex && !sd.far.empty()) {
+      // The feet slide along the boundary between their neighbours (a sector's own boundary nodes
+      // already do).
+      const double s0 = boundary->s0, span = boundary->s1 - boundary->s0;
+      for (size_t c = 1; c + 1 < columns.size(); ++c) {
+        const int foot = columns[c].front();
+        const double u = span != 0 ? (detail::footParam(el, mesh_.nodes[foot]) - s0) / span : 0.5;
+        motion_.freedom[foot] = NodeFreedom::Slide;
+        motion_.slide[foot] = {sd.boundary, u, columns[c - 1].front(), columns[c + 1].front()};
+      }
+    }
     if (!reflex) {
       for (size_t c = 0; c + 1 < columns.size(); ++c) {
         const int a = columns[c].front(), b = columns[c + 1].front();
