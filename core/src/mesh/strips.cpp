@@ -273,10 +273,22 @@ class StripMesher {
         const double w = boundary->s1 == boundary->s0 ? 0.0 : (x - boundary->s0) / (boundary->s1 - boundary->s0);
         return ha + w * (hb - ha);
       };
+      double last_u = u[0];
       for (int i = 0; i < n; ++i) {
         if (i > 0) {
-          inner.push_back({addNode(detail::elementPoint(el, u[i]), NodeFreedom::Fixed), tops[i],
-                           spacingAt(u[i]), top_spacing[i]});
+          // Where the feet crowd (a concave arc, the far side farther from its centre), columns share
+          // their foot: a fan up to the far side instead of slivers (never a rib of length zero's foot:
+          // its column is a single node).
+          const int previous = inner.empty() ? (sd.rib_a >= 0 ? first.front() : -1) : inner.back().bottom;
+          const double previous_u = inner.empty() ? u[0] : last_u;
+          const bool crowded = detail::elementLength(el, previous_u, u[i]) < 0.5 * spacingAt(u[i]);
+          if (crowded && previous >= 0) {
+            inner.push_back({previous, tops[i], spacingAt(previous_u), top_spacing[i]});
+          } else {
+            inner.push_back({addNode(detail::elementPoint(el, u[i]), NodeFreedom::Fixed), tops[i],
+                             spacingAt(u[i]), top_spacing[i]});
+            last_u = u[i];
+          }
         }
         // Where the element is longer than the far side between two feet (a convex arc, the far side
         // nearer its centre), more boundary nodes, in a fan of columns up to the nearer top (never up
@@ -292,6 +304,7 @@ class StripMesher {
           const int top = to_next ? i + 1 : i;
           inner.push_back({addNode(detail::elementPoint(el, x), NodeFreedom::Fixed), tops[top], spacingAt(x),
                            top_spacing[top]});
+          last_u = x;
         }
       }
     }
@@ -307,12 +320,14 @@ class StripMesher {
     if (!reflex && !sd.far.empty()) {
       // The feet slide along the boundary between their neighbours (a sector's own boundary nodes
       // already do).
+      std::vector<int> feet;
+      for (const Column& c : columns)
+        if (feet.empty() || feet.back() != c.front()) feet.push_back(c.front());
       const double s0 = boundary->s0, span = boundary->s1 - boundary->s0;
-      for (size_t c = 1; c + 1 < columns.size(); ++c) {
-        const int foot = columns[c].front();
-        const double u = span != 0 ? (detail::footParam(el, mesh_.nodes[foot]) - s0) / span : 0.5;
-        motion_.freedom[foot] = NodeFreedom::Slide;
-        motion_.slide[foot] = {sd.boundary, u, columns[c - 1].front(), columns[c + 1].front()};
+      for (size_t k = 1; k + 1 < feet.size(); ++k) {
+        const double u = span != 0 ? (detail::footParam(el, mesh_.nodes[feet[k]]) - s0) / span : 0.5;
+        motion_.freedom[feet[k]] = NodeFreedom::Slide;
+        motion_.slide[feet[k]] = {sd.boundary, u, feet[k - 1], feet[k + 1]};
       }
     }
     if (!reflex) {
