@@ -152,10 +152,18 @@ void laplacian(Mesh& mesh, NodeMotion& motion, const EdgeCurve& curve) {
       u = std::clamp(u, s.u - 0.5 * (s.u - lo), s.u + 0.5 * (hi - s.u));
       target = curve(s.edge, u);
     }
+    // The whole step, else half of it, else a quarter: a node against a bad neighbour still moves.
     const double before = worstAround(mesh, inc, v, mesh.nodes[v]);
-    if (worstAround(mesh, inc, v, target) >= before) {
-      mesh.nodes[v] = target;
-      if (freedom == NodeFreedom::Slide) motion.slide[v].u = u;
+    const Vec2 from = mesh.nodes[v];
+    const double from_u = freedom == NodeFreedom::Slide ? motion.slide[v].u : 0.0;
+    for (double step : {1.0, 0.5, 0.25}) {
+      const double try_u = from_u + step * (u - from_u);
+      const Vec2 at = freedom == NodeFreedom::Slide ? curve(motion.slide[v].edge, try_u) : from + step * (target - from);
+      if (worstAround(mesh, inc, v, at) > before) {
+        mesh.nodes[v] = at;
+        if (freedom == NodeFreedom::Slide) motion.slide[v].u = try_u;
+        break;
+      }
     }
   }
 }
