@@ -85,6 +85,7 @@ inline std::vector<MeshSample> meshSamples() {
       {"unit-square", {unitSquareMesh()}, {}},
       {"square-with-hole", {squareWithHoleMesh()}, {}},
       {"two-regions", {unitSquareMesh(), unitSquareMesh({2.5, 0.0})}, {}},
+      {"three-regions-one-empty", {unitSquareMesh(), Mesh{}, unitSquareMesh({2.5, 0.0})}, {}},
       {"coarse-quad-and-triangle", {}, {quadAndTriangleCoarseMesh()}},
       {"coarse-two-triangles", {}, {twoTrianglesCoarseMesh()}},
   };

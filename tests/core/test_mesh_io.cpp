@@ -242,6 +242,24 @@ TEST_CASE("mesh io: two regions name their loops by region and number nodes on t
   CHECK(std::find(two.begin(), two.end(), "11 2 2 2 3 5 6 7") != two.end());
 }
 
+TEST_CASE("mesh io: a region whose mesh is empty keeps its number in every tag") {
+  const TempDir t("empty-region");
+  const std::vector<Mesh> meshes{test::unitSquareMesh(), Mesh{}, test::unitSquareMesh({2.5, 0})};
+  CHECK(physicalNames(written(t, "three.msh", meshes)) ==
+        std::map<std::pair<int, int>, std::string>{{{1, 1}, "region 1 outer"},
+                                                   {{1, 2}, "region 3 outer"},
+                                                   {{2, 1}, "region 1"},
+                                                   {{2, 3}, "region 3"}});
+  const auto obj = lines(written(t, "three.obj", meshes));
+  const auto group2 = std::find(obj.begin(), obj.end(), "g region 2");
+  REQUIRE(group2 != obj.end());
+  CHECK(*(group2 + 1) == "g region 3");
+  const json j = json::parse(written(t, "three.json", meshes));
+  CHECK(j["region"] == json::array({1, 1, 3, 3}));
+  io::writeMesh(t.path("three.node"), meshes, options());
+  CHECK(lines(readText(t.path("three.ele"))).back() == "4 5 7 8 3");
+}
+
 TEST_CASE(
     "mesh io: the coarse quadrilateral and triangle as .msh: line3, triangle6 and quad8 in Gmsh's order") {
   const TempDir t("coarse-msh");

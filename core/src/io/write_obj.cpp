@@ -21,25 +21,27 @@ std::string objText(const MeshFile& f, const std::string& source) {
     appendNumber(out, p.y);
     out += " 0\n";
   }
-  int region = 0;
-  for (const MeshFileCell& c : f.cells) {
-    if (c.region != region) {
-      region = c.region;
-      out += "g region ";
-      appendInt(out, region);
+  // Every region gets its group, even one without cells, so that a reader counting groups (meshio's
+  // obj:group_ids) counts regions.
+  size_t c = 0;
+  for (int region = 1; region <= f.regions; ++region) {
+    out += "g region ";
+    appendInt(out, region);
+    out += '\n';
+    for (; c < f.cells.size() && f.cells[c].region == region; ++c) {
+      const MeshFileCell& cell = f.cells[c];
+      out += 'f';
+      const int corners = cell.type == CellType::Quad8 ? 4 : 3;
+      for (int k = 0; k < corners; ++k) {
+        out += ' ';
+        appendInt(out, cell.nodes[k] + 1);
+        if (cell.type != CellType::Triangle) {
+          out += ' ';
+          appendInt(out, cell.nodes[corners + k] + 1);
+        }
+      }
       out += '\n';
     }
-    out += 'f';
-    const int corners = c.type == CellType::Quad8 ? 4 : 3;
-    for (int k = 0; k < corners; ++k) {
-      out += ' ';
-      appendInt(out, c.nodes[k] + 1);
-      if (c.type != CellType::Triangle) {
-        out += ' ';
-        appendInt(out, c.nodes[corners + k] + 1);
-      }
-    }
-    out += '\n';
   }
   return out;
 }
