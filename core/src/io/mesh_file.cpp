@@ -32,6 +32,12 @@ class Flattener {
  public:
   Flattener(const std::string& path, bool coarse) : path_(path) { file_.coarse = coarse; }
 
+  void reserve(size_t nodes, size_t cells, size_t edges) {
+    file_.nodes.reserve(nodes);
+    file_.cells.reserve(cells);
+    file_.boundary.reserve(edges);
+  }
+
   void beginRegion(const std::string& error, const std::vector<Vec2>& nodes) {
     region_ = ++file_.regions;
     first_ = static_cast<int>(file_.nodes.size());
@@ -118,8 +124,21 @@ int nodeCount(CellType type) {
   return 0;
 }
 
+size_t MeshFile::textSize() const {
+  // A coordinate pair with its separators, a cell's node numbers and tags, an edge's: generous widths.
+  const size_t per_cell = coarse ? 100 : 56;
+  return 1024 + 56 * nodes.size() + per_cell * cells.size() + 48 * boundary.size();
+}
+
 MeshFile meshFile(const std::string& path, const std::vector<Mesh>& meshes) {
   Flattener f(path, false);
+  size_t nodes = 0, cells = 0, edges = 0;
+  for (const Mesh& m : meshes) {
+    nodes += m.nodes.size();
+    cells += m.triangles.size();
+    edges += m.boundary.size();
+  }
+  f.reserve(nodes, cells, edges);
   for (const Mesh& m : meshes) {
     f.beginRegion(m.error, m.nodes);
     f.requireLength(m.triangle_subdomain.size(), m.triangles.size(), "triangle_subdomain");
@@ -138,6 +157,13 @@ MeshFile meshFile(const std::string& path, const std::vector<Mesh>& meshes) {
 
 MeshFile meshFile(const std::string& path, const std::vector<CoarseMesh>& meshes) {
   Flattener f(path, true);
+  size_t nodes = 0, cells = 0, edges = 0;
+  for (const CoarseMesh& m : meshes) {
+    nodes += m.nodes.size();
+    cells += m.cells.size();
+    edges += m.boundary.size();
+  }
+  f.reserve(nodes, cells, edges);
   for (const CoarseMesh& m : meshes) {
     f.beginRegion(m.error, m.nodes);
     f.requireLength(m.cell_subdomain.size(), m.cells.size(), "cell_subdomain");

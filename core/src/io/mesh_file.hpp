@@ -52,6 +52,9 @@ struct MeshFile {
   std::vector<MeshFileEdge> boundary;
 
   int edgeNodeCount() const { return coarse ? 3 : 2; }
+  /// An upper estimate of a format's length, to reserve it once: a big mesh's text is hundreds of
+  /// megabytes, and growing it by doubling copies it over and over.
+  size_t textSize() const;
 };
 
 /// The meshes of one input as one file; throws Error("PATH: region K: …") for a mesh with an error, a

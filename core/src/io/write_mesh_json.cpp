@@ -41,7 +41,9 @@ void appendList(std::string& out, const char* key, size_t count, const F& entry)
 
 std::string meshJson(const MeshFile& f, const std::string& source) {
   const nlohmann::json file = source;
-  std::string out = "{\"format\": \"matmesh-mesh\", \"version\": 1, \"file\": ";
+  std::string out;
+  out.reserve(f.textSize());
+  out += "{\"format\": \"matmesh-mesh\", \"version\": 1, \"file\": ";
   out += file.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   appendList(out, "nodes", f.nodes.size(), [&](std::string& o, size_t i) {
     o += '[';

@@ -109,7 +109,9 @@ std::string meshSvg(const MeshFile& f, const std::string& title) {
   const double width = box.size().x * frame.scale + 2 * frame.pad + legend_w;
   const double height = std::max(box.size().y * frame.scale, legend_h) + 2 * frame.pad;
   const double px = 800.0 / std::max(width, height);
-  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  std::string s;
+  s.reserve(2 * f.textSize());  // a polygon's points are longer than its node numbers
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + num(width) + " " + num(height) +
        "\" width=\"" + num(width * px) + "\" height=\"" + num(height * px) + "\">\n";
   s += "<title>" + escapeXml(title) + "</title>\n";

@@ -180,7 +180,9 @@ void appendEntity(std::string& out, const Entity& e) {
 }
 
 std::string msh41(const MeshFile& f, const Layout& l, const std::vector<Block>& bs) {
-  std::string out = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  std::string out;
+  out.reserve(f.textSize());
+  out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   appendPhysicalNames(out, l);
   out += "$Entities\n";
   appendLine(out, {0, static_cast<long long>(l.curves.size()), static_cast<long long>(l.surfaces.size()), 0});
@@ -218,7 +220,9 @@ std::string msh41(const MeshFile& f, const Layout& l, const std::vector<Block>& 
 }
 
 std::string msh22(const MeshFile& f, const Layout& l, const std::vector<Block>& bs) {
-  std::string out = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  std::string out;
+  out.reserve(f.textSize());
+  out += "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
   appendPhysicalNames(out, l);
   out += "$Nodes\n";
   appendLine(out, {static_cast<long long>(f.nodes.size())});

@@ -7,7 +7,9 @@
 namespace matmesh::io {
 
 std::string objText(const MeshFile& f, const std::string& source) {
-  std::string out = "# matmesh mesh of " + oneLine(source) + "\n# ";
+  std::string out;
+  out.reserve(f.textSize());
+  out += "# matmesh mesh of " + oneLine(source) + "\n# ";
   appendInt(out, static_cast<long long>(f.nodes.size()));
   out += " nodes, ";
   appendInt(out, static_cast<long long>(f.cells.size()));

@@ -26,7 +26,8 @@ TriangleFiles trianglePair(const std::string& path, const MeshFile& f, const std
   const std::string comment = "# matmesh mesh of " + oneLine(source) + "\n";
 
   TriangleFiles out;
-  out.node = comment;
+  out.node.reserve(f.textSize());
+  out.node += comment;
   appendInt(out.node, static_cast<long long>(f.nodes.size()));
   out.node += " 2 0 1\n";
   for (size_t i = 0; i < f.nodes.size(); ++i) {
@@ -43,7 +44,8 @@ TriangleFiles trianglePair(const std::string& path, const MeshFile& f, const std
   static constexpr int kTriangleOrder[6] = {0, 1, 2, 4, 5, 3};
   const bool six = f.coarse;  // a coarse mesh without quadrilaterals has six-node triangles only
   const int per_cell = six ? 6 : 3;
-  out.ele = comment;
+  out.ele.reserve(f.textSize());
+  out.ele += comment;
   appendInt(out.ele, static_cast<long long>(f.cells.size()));
   out.ele += six ? " 6 1\n" : " 3 1\n";
   for (size_t t = 0; t < f.cells.size(); ++t) {

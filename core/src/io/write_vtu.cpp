@@ -52,7 +52,9 @@ void appendArray(std::string& out, const char* type, const char* name, size_t co
 }  // namespace
 
 std::string vtuText(const MeshFile& f, const std::string& source) {
-  std::string out = "<?xml version=\"1.0\"?>\n<!-- matmesh mesh of " + escapeComment(source) + " -->\n";
+  std::string out;
+  out.reserve(2 * f.textSize());  // the cell data come on top of the cells
+  out += "<?xml version=\"1.0\"?>\n<!-- matmesh mesh of " + escapeComment(source) + " -->\n";
   out +=
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\">\n";
