@@ -53,13 +53,12 @@ class Flattener {
   }
 
   void addCell(CellType type, const int* nodes, size_t given, int subdomain, int element, size_t index) {
-    const std::string what = "cell " + std::to_string(index);
     if (given != static_cast<size_t>(nodeCount(type)))
-      fail(what + " has " + std::to_string(given) + " nodes");
-    if (subdomain < 0) fail(what + " has subdomain " + std::to_string(subdomain));
+      fail(name("cell", index) + " has " + std::to_string(given) + " nodes");
+    if (subdomain < 0) fail(name("cell", index) + " has subdomain " + std::to_string(subdomain));
     MeshFileCell c;
     c.type = type;
-    for (size_t k = 0; k < given; ++k) c.nodes[k] = node(nodes[k], what);
+    for (size_t k = 0; k < given; ++k) c.nodes[k] = node(nodes[k], "cell", index);
     c.region = region_;
     c.subdomain = subdomain;
     c.element = element;
@@ -68,10 +67,9 @@ class Flattener {
   }
 
   void addEdge(const int* nodes, const MeshBoundaryEdge& tag, size_t index) {
-    const std::string what = "boundary edge " + std::to_string(index);
-    if (tag.loop < 0) fail(what + " is on loop " + std::to_string(tag.loop));
+    if (tag.loop < 0) fail(name("boundary edge", index) + " is on loop " + std::to_string(tag.loop));
     MeshFileEdge e;
-    for (int k = 0; k < file_.edgeNodeCount(); ++k) e.nodes[k] = node(nodes[k], what);
+    for (int k = 0; k < file_.edgeNodeCount(); ++k) e.nodes[k] = node(nodes[k], "boundary edge", index);
     e.region = region_;
     e.loop = tag.loop;
     e.element = tag.element;
@@ -94,9 +92,12 @@ class Flattener {
   }
 
  private:
-  int node(int i, const std::string& what) const {
+  // Messages are made only on failure: a big mesh has millions of cells.
+  static std::string name(const char* kind, size_t index) { return kind + (" " + std::to_string(index)); }
+
+  int node(int i, const char* kind, size_t index) const {
     if (i < 0 || i >= count_)
-      fail(what + " names node " + std::to_string(i) + " of " + std::to_string(count_));
+      fail(name(kind, index) + " names node " + std::to_string(i) + " of " + std::to_string(count_));
     return first_ + i;
   }
 
