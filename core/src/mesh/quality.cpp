@@ -31,7 +31,7 @@ double detail::maxAngle(Vec2 a, Vec2 b, Vec2 c) {
 double radiusRatio(Vec2 a, Vec2 b, Vec2 c) {
   // r_in = 2A / perimeter, r_circ = la·lb·lc / 4A: 2 r_in / r_circ = 16 A² / (perimeter · la·lb·lc).
   const double la = distance(b, c), lb = distance(c, a), lc = distance(a, b);
-  const double area = 0.5 * cross(b - a, c - a);
+  const double area = 0.5 * std::abs(cross(b - a, c - a));  // either orientation: inversion is the checker's
   const double denominator = (la + lb + lc) * la * lb * lc;
   if (!(area > 0) || !(denominator > 0)) return 0.0;
   return std::min(1.0, 16.0 * area * area / denominator);
