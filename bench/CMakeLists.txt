@@ -22,3 +22,30 @@ if(TARGET matmesh_headless)
     MATMESH_GLYPH_DIR="${PROJECT_SOURCE_DIR}/tests/data/svg")
   set_target_properties(matmesh-bench-viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# The mesh benchmark (issue 20; README "The mesh benchmark", driven by mesh_bench.py): whole processes
+# reading Triangle's .poly and printing one JSON line of figures, measured the same way (mesh_peer.cpp).
+# The peers are GPL like CGAL; Gmsh's C++ API comes as a bare library and header (libgmsh-dev).
+add_library(matmesh_bench_mesh_peer STATIC mesh_peer.cpp)
+target_link_libraries(matmesh_bench_mesh_peer PUBLIC matmesh CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(matmesh-bench-mesh-input mesh_input.cpp inputs.cpp)
+add_executable(matmesh-bench-ours-mesh ours_mesh.cpp)
+add_executable(matmesh-bench-cgal-mesh cgal_mesh.cpp)
+target_link_libraries(matmesh-bench-cgal-mesh PRIVATE CGAL::CGAL)
+set(MATMESH_MESH_BENCH_TARGETS matmesh-bench-mesh-input matmesh-bench-ours-mesh matmesh-bench-cgal-mesh)
+
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY gmsh)
+if(GMSH_INCLUDE_DIR AND GMSH_LIBRARY)
+  add_executable(matmesh-bench-gmsh-mesh gmsh_mesh.cpp)
+  target_include_directories(matmesh-bench-gmsh-mesh PRIVATE ${GMSH_INCLUDE_DIR})
+  target_link_libraries(matmesh-bench-gmsh-mesh PRIVATE ${GMSH_LIBRARY})
+  list(APPEND MATMESH_MESH_BENCH_TARGETS matmesh-bench-gmsh-mesh)
+else()
+  message(STATUS "Gmsh's C++ API not found (libgmsh-dev): matmesh-bench-gmsh-mesh is not built")
+endif()
+foreach(t ${MATMESH_MESH_BENCH_TARGETS})
+  target_link_libraries(${t} PRIVATE matmesh_bench_mesh_peer)
+  set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endforeach()
