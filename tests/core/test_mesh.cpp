@@ -82,6 +82,20 @@ TEST_CASE("mesh: every shipped sample meshes into a valid conforming mesh") {
   }
 }
 
+TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming meshes") {
+  // splines_*.dxf once left a sliver hole: two branch points at one place (a branch of length zero)
+  // gave two feet and two ribs there.
+  for (const char* folder : {"svg", "dxf"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".svg" && ext != ".dxf") continue;
+      const io::Loaded loaded = io::load(entry.path().string());
+      for (size_t k = 0; k < loaded.regions.size(); ++k)
+        meshAndCheck(loaded.regions[k], {}, entry.path().filename().string() + " region " + std::to_string(k + 1));
+    }
+  }
+}
+
 TEST_CASE("mesh: squares, regular polygons, discs and rings") {
   meshAndCheck(Shape{test::rectangle({0, 0}, {1, 1}), {}}, {}, "unit square");
   for (int n : {3, 4, 5, 6, 7, 8, 12, 17, 40, 64}) {

@@ -46,6 +46,15 @@ class Builder {
     d_.tolerance = axis.tolerance;
     bp_vertex_.assign(axis.branch_points.size(), -1);
     branch_edge_.assign(axis.branches.size(), -1);
+    // Branch points joined by a branch of length zero (a vertex of degree four or more that the axis
+    // gives as two of degree three) are one vertex: its feet and ribs would otherwise come twice.
+    same_.resize(axis.branch_points.size());
+    for (size_t i = 0; i < same_.size(); ++i) same_[i] = static_cast<int>(i);
+    for (const auto& b : axis.branches) {
+      if (b.start < 0 || b.end < 0) continue;
+      if (distance(axis.branch_points[b.start].position, axis.branch_points[b.end].position) <= snap())
+        same_[find(b.start)] = find(b.end);
+    }
   }
 
   Decomposition run() {
@@ -63,9 +72,10 @@ class Builder {
   const MedialAxis& axis_;
   const DecomposeParams& params_;
   Decomposition d_;
-  std::vector<int> bp_vertex_;    // branch point -> vertex
+  std::vector<int> same_;         // union-find of coincident branch points
+  std::vector<int> bp_vertex_;    // branch point (its representative) -> vertex
   std::vector<int> branch_edge_;  // MA branch -> edge (when it is a far side)
-  std::map<std::pair<int, int>, int> feet_;  // (branch point, element) -> foot vertex
+  std::map<std::pair<int, int>, int> feet_;  // (vertex, element) -> foot vertex
   std::map<std::pair<int, int>, int> ribs_;  // (upper vertex, foot vertex) -> rib edge
 
   Decomposition fail(std::string why) {
@@ -75,7 +85,17 @@ class Builder {
     return e;
   }
 
+  // Lengths below this are zero: feet this near an element's end are that end, branch points this near
+  // each other one point.
+  double snap() const { return 1e3 * axis_.tolerance; }
+
+  int find(int bp) {
+    while (same_[bp] != bp) bp = same_[bp] = same_[same_[bp]];
+    return bp;
+  }
+
   int pointVertex(int bp) {
+    bp = find(bp);
     if (bp_vertex_[bp] < 0) {
       const BranchPoint& p = axis_.branch_points[bp];
       bp_vertex_[bp] = static_cast<int>(d_.vertices.size());
@@ -107,11 +127,11 @@ class Builder {
     }
     const double u = footParam(e, p, dir);
     const double len = elementLength(e, 0.0, 1.0);
-    const double snap = 1e3 * axis_.tolerance;
+    const double snap = this->snap();
     if (u * len <= snap) return {0.0, pointVertex(first)};
     if ((1.0 - u) * len <= snap) return {1.0, pointVertex(last)};
     // A foot in the element's interior belongs to this element alone; a pole has one per side.
-    const auto key = std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : bp, ei);
+    const auto key = std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : pointVertex(bp), ei);
     auto [it, inserted] = feet_.try_emplace(key, -1);
     if (inserted) {
       it->second = static_cast<int>(d_.vertices.size());
@@ -234,6 +254,7 @@ class Builder {
         pieces.push_back({b, previous_foot, top_b, top_b, {}, -1, 0});
       }
       previous_foot = a;
+      if (top_a == top_b) continue;  // a branch of length zero
       const bool degenerate = reflex ? (top_a == a.vertex || top_b == b.vertex)
                                      : (a.vertex == b.vertex || top_a == b.vertex || top_b == a.vertex);
       if (degenerate) continue;  // the branch is a rib (normal to the element at one of its ends)

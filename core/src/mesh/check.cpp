@@ -24,6 +24,8 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
   if (mesh.triangle_subdomain.size() != nt || mesh.triangle_element.size() != nt)
     report("per-triangle tags: ", mesh.triangle_subdomain.size(), " subdomains and ",
            mesh.triangle_element.size(), " elements for ", nt, " triangles");
+  // Areas about a point of the mesh, not the origin: a drawing far from it would lose digits.
+  const Vec2 origin = n > 0 ? mesh.nodes[0] : Vec2{0.0};
   double area = 0.0;
   // Each undirected edge: how many triangles use it in each direction.
   std::map<std::pair<int, int>, std::pair<int, int>> uses;
@@ -36,7 +38,7 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
       continue;
     }
     const Vec2 a = mesh.nodes[v[0]], b = mesh.nodes[v[1]], c = mesh.nodes[v[2]];
-    const double twice = cross(b - a, c - a);
+    const double twice = cross(b - a, c - a);  // already relative to a
     if (!(twice > 0)) report("triangle ", t, ": inverted or degenerate (signed area ", 0.5 * twice, ")");
     area += 0.5 * twice;
     for (int k = 0; k < 3; ++k) {
@@ -81,7 +83,7 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
   double polygon = 0.0, chord_error = 0.0;
   for (const auto& e : mesh.boundary) {
     if (e.a < 0 || e.a >= n || e.b < 0 || e.b >= n) continue;
-    polygon += 0.5 * cross(mesh.nodes[e.a], mesh.nodes[e.b]);
+    polygon += 0.5 * cross(mesh.nodes[e.a] - origin, mesh.nodes[e.b] - origin);
     const Element* el = elementOf(e);
     if (const Arc* arc = el ? std::get_if<Arc>(el) : nullptr) {
       const double half = std::min(1.0, 0.5 * distance(mesh.nodes[e.a], mesh.nodes[e.b]) / arc->radius);
