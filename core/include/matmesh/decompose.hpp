@@ -58,7 +58,8 @@ struct DecompositionEdge {
   int branch = -1;     // Branch: the MA branch
   double s0 = 0.0, s1 = 0.0;  // Boundary: 0..1 along a line, angle offset/sweep 0..1 along an arc;
                               // Branch: MaBranch curve parameters t
-  bool rib = false;    // Segment: a rib
+  bool rib = false;    // a rib, from a branch point (v0) down to its foot (v1) on `element`: a Segment,
+                       // or a Branch normal to the element at a boundary vertex (a Voronoi edge)
   int left = -1, right = -1;  // subdomains on each side walking v0 → v1 (-1: outside the region)
   bool operator==(const DecompositionEdge&) const = default;
 };

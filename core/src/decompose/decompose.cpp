@@ -61,6 +61,7 @@ class Builder {
     for (const auto& b : axis_.branches) {
       if (b.start < 0 || b.end < 0) return fail("closed MA branch (concentric circles) is not decomposed");
     }
+    for (int b = 0; b < static_cast<int>(axis_.branches.size()); ++b) addRibBranch(b);
     for (int region = 0; region < static_cast<int>(axis_.regions.size()); ++region) {
       if (!addRegion(region)) return std::move(d_);
     }
@@ -112,7 +113,8 @@ class Builder {
 
   // The foot of branch point `bp` (an end of half-edge `h`) on element `ei`, whose end points are the
   // branch points `first` (u = 0) and `last` (u = 1).
-  Foot foot(int ei, int bp, const HalfEdge& h, int first, int last) {
+  // With `make` false, a foot inside the element is not made: its vertex is -1.
+  Foot foot(int ei, int bp, const HalfEdge& h, int first, int last, bool make = true) {
     const MatElement& e = axis_.elements[ei];
     if (e.kind == MatElement::Kind::ReflexVertex) return {0.0, pointVertex(first)};
     const Vec2 p = axis_.branch_points[bp].position;
@@ -130,6 +132,7 @@ class Builder {
     const double snap = this->snap();
     if (u * len <= snap) return {0.0, pointVertex(first)};
     if ((1.0 - u) * len <= snap) return {1.0, pointVertex(last)};
+    if (!make) return {u, -1};
     // A foot in the element's interior belongs to this element alone; a pole has one per side.
     const auto key = std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : pointVertex(bp), ei);
     auto [it, inserted] = feet_.try_emplace(key, -1);
@@ -154,6 +157,36 @@ class Builder {
       d_.edges.push_back(e);
     }
     return it->second;
+  }
+
+  // A branch from a boundary vertex V that is normal, at V, to one of its two elements is a rib of
+  // that element's region, and may be the far side of a subdomain of the other element's (a convex
+  // vertex so flat that its bisector is within the snap of the normal). It must be one edge for both,
+  // made here first as a rib (from its other end down to V) so that either region finds it.
+  void addRibBranch(int branch) {
+    const MaBranch& b = axis_.branches[branch];
+    for (const auto& [v, q] : {std::pair{b.start, b.end}, std::pair{b.end, b.start}}) {
+      if (axis_.branch_points[v].h != 0.0 || pointVertex(v) == pointVertex(q)) continue;
+      for (int ei : {b.element_a, b.element_b}) {
+        const HalfEdge& eh = axis_.half_edges[axis_.regions[ei].half_edge];
+        HalfEdge along;
+        along.index = branch;
+        if (foot(ei, q, along, eh.origin, eh.target, false).vertex != pointVertex(v)) continue;
+        DecompositionEdge e;
+        e.kind = DecompositionEdge::Kind::Branch;
+        e.v0 = pointVertex(q);
+        e.v1 = pointVertex(v);
+        e.element = ei;
+        e.branch = branch;
+        e.s0 = q == b.start ? b.t0 : b.t1;
+        e.s1 = q == b.start ? b.t1 : b.t0;
+        e.rib = true;
+        branch_edge_[branch] = static_cast<int>(d_.edges.size());
+        ribs_[{e.v0, e.v1}] = branch_edge_[branch];
+        d_.edges.push_back(e);
+        return;
+      }
+    }
   }
 
   int branchEdge(int branch) {
