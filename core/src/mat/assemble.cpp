@@ -70,7 +70,8 @@ bool interiorMinimum(const MaBranch& b, double tol, double& tmin) {
 
 }  // namespace
 
-MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, const MatParams& params) {
+MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, const MatParams& params,
+                    Vec2 frame) {
   MedialAxis m;
   m.elements = std::move(elements);
   m.tolerance = tol;
@@ -292,7 +293,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     for (int k = first_out[p]; k < first_out[p + 1]; ++k) {
       if (out_region[k] < 0 || leaving(out_region[k], p) == out_edges[k]) continue;
       std::ostringstream os;
-      const Vec2 x = m.branch_points[p].position;
+      const Vec2 x = m.branch_points[p].position + frame;
       os << "region of element " << out_region[k] << " leaves branch point (" << x.x << ", " << x.y << ") twice";
       return fail(os.str());
     }
@@ -324,7 +325,7 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
     const int it = leaving(h.region, h.target);
     if (it == none) {
       std::ostringstream os;
-      const Vec2 x = m.branch_points[h.target].position;
+      const Vec2 x = m.branch_points[h.target].position + frame;
       os << "region of element " << h.region << " is open at (" << x.x << ", " << x.y << ")";
       return fail(os.str());
     }

@@ -77,7 +77,9 @@ struct Diagram {
 /// Branches (split at interior minima of r: initial branch points), branch point kinds from the radius
 /// function, Voronoi edges (at reflex and flat vertices and above-TA convex vertices), offset stages
 /// and the half-edge regions. `tol` is the absolute tolerance of the tracing. On failure the axis has
-/// the error and the elements.
-MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, const MatParams& params);
+/// the error and the elements. The elements and the diagram are in the frame whose origin is `frame`
+/// (see computeMedialAxis): the messages name positions of the shape.
+MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, const MatParams& params,
+                    Vec2 frame);
 
 }  // namespace matmesh::mat

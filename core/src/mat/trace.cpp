@@ -107,6 +107,9 @@ struct Tracer {
   HugeVector<Site> sites;
   double diag = 1.0, tol = 1e-9;  // tol: absolute, equality of distances and positions
   double mean_length = 0.0;       // of the elements: the first piece of a branch searched for its end
+  // The origin of the frame the elements are given in (see computeMedialAxis): positions in messages
+  // are those of the shape.
+  Vec2 frame{0.0};
   BoxGrid index;
   // A point of each hole (loop h > 0: hole_point[h]) and the range of each loop's elements, for holes
   // that could lie wholly inside the region a branch sweeps (see trace).
@@ -175,8 +178,9 @@ struct Tracer {
   std::vector<Job> jobs;
   std::string error;
 
-  Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
-      : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
+  Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance, Vec2 frame_origin)
+      : el(elements), diag(diagonal), tol(tolerance), frame(frame_origin),
+        index(bounds(elements), elements.size(), 8 * tolerance),
         hole_points(Box{{0, 0}, {1, 1}}, 1), tested(elements.size(), -1), walked(elements.size(), -1),
         cell(std::max(8 * near(), 1e-300)), first_link(elements.size(), -1), link_count(elements.size(), 0),
         vertex_node(elements.size(), -1) {
@@ -902,6 +906,9 @@ struct Tracer {
     return std::abs(distanceTo(el[e], x) - r) <= slack;
   }
 
+  // The most pieces a branch is traced in (see trace) before it is an error.
+  static constexpr int kMaxPieces = 1 << 12;
+
   // Traces the branch of node `from`'s pair at `slot` (its elements `right` and `left`) to its end
   // node; on failure sets `error`.
   void trace(int from, int slot) {
@@ -1149,10 +1156,14 @@ struct Tracer {
     int pieces = 0;
     // No piece at all for a down_normal.
     for (double done = down_normal ? best : 0.0; done < best && done < s_max; ++pieces) {
-      // Pieces are at least min_length / 2 long where the curve is finite, or end where a foot leaves:
+      // Pieces grow by half from at least min_length / 2 where the curve is finite, or end where a foot
+      // leaves: a branch across the whole shape takes a few dozen (22 at most over the core tests), and
       // only a numerical fault could make them shrink without end.
-      if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
-                                          std::to_string(left) + " does not advance", x0);
+      if (pieces > kMaxPieces) {
+        return fail("branch of elements " + std::to_string(right) + " and " + std::to_string(left) +
+                        " does not advance (more than " + std::to_string(kMaxPieces) + " pieces traced)",
+                    x0);
+      }
       const double ta = t0 + dir * done;
       const double r_at = bis.r(bis.curve, ta);
       // No empty disc about a point of the shape is wider than its diagonal, and r < 0 is off the
@@ -1302,7 +1313,7 @@ struct Tracer {
   void fail(const std::string& what, Vec2 at) {
     if (!error.empty()) return;
     std::ostringstream os;
-    os << what << ", near (" << at.x << ", " << at.y << ")";
+    os << what << ", near (" << at.x + frame.x << ", " << at.y + frame.y << ")";
     error = os.str();
   }
 
@@ -1375,25 +1386,43 @@ struct Tracer {
     return true;
   }
 
+  // A diagram of n elements has about 3n branches, each traced once but where a branch point gains
+  // elements (2.5 traces per element at most over the core tests); a tracing that keeps finding
+  // new branch points, each starting branches of its own, never ends (the survey's triangle with
+  // three square holes 10^6 from the origin had 59,000 nodes for its 25 elements after 10 s). Beyond
+  // this many traces it is an error naming the branch it was at.
+  static constexpr long long kTracesPerElement = 16, kTracesLeeway = 1024;
+
   void run() {
     startNodes();
+    const long long most = kTracesPerElement * static_cast<long long>(el.size()) + kTracesLeeway;
+    long long traced = 0;
     Job j;
     while (error.empty() && nextJob(j)) {
       if (folded_into[j.node] >= 0) continue;
       const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
-      if (slot >= 0 && !attached.get(j.node, slot)) trace(j.node, slot);
+      if (slot < 0 || attached.get(j.node, slot)) continue;
+      if (++traced > most) {
+        std::ostringstream os;
+        os << "the medial axis does not close: more than " << most << " branches traced for " << el.size()
+           << " elements, the last of elements " << j.right << " and " << j.left;
+        return fail(os.str(), nodes[j.node].x);
+      }
+      trace(j.node, slot);
     }
   }
 };
 
-// The medial axis traced at absolute tolerance tol, checked by its invariants. The axis takes the
+// The medial axis traced at absolute tolerance tol, checked by its invariants, all in the frame whose
+// origin is `frame` (the elements are given in it; messages name positions of the shape). The axis takes the
 // elements; where it fails, they are given back (not copied for each tolerance: they are a tenth of
 // the memory touched, and fresh memory costs more than the copying).
-MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol, const MatParams& params) {
+MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol, const MatParams& params,
+                     Vec2 frame) {
   mat::Diagram d;
   {
     // The tracer's index and bookkeeping are freed before the MedialAxis is built (peak memory).
-    Tracer tracer(elements, diag, tol);
+    Tracer tracer(elements, diag, tol, frame);
     tracer.run();
     tracer.compact();
     if (!tracer.error.empty()) {
@@ -1406,7 +1435,7 @@ MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol,
     d.sides = std::move(tracer.sides);
     d.vertex_node = std::move(tracer.vertex_node);
   }
-  MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params);
+  MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params, frame);
   // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
   if (axis.error.empty()) {
     const std::vector<std::string> problems = checkMedialAxis(axis);
@@ -1421,6 +1450,30 @@ MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol,
     elements = std::move(axis.elements);
     axis.elements.clear();
   }
+  return axis;
+}
+
+// The origin of the frame the axis is computed in (see computeMedialAxis).
+Vec2 frameOrigin(const Box& box) {
+  const double diag = box.diagonal();
+  if (!(diag > 0) || !isFinite(box.min) || !isFinite(box.max)) return Vec2{0.0};
+  const double unit = std::exp2(std::ceil(std::log2(diag)));
+  const Vec2 centre = 0.5 * (box.min + box.max);
+  return {unit * std::round(centre.x / unit), unit * std::round(centre.y / unit)};
+}
+
+// The axis computed in the frame at `frame`, moved back to the shape: every position (elements,
+// branch points, the curves' foci and origins) by the frame's origin. Curve parameters, radius
+// functions and everything else are the same in both.
+MedialAxis toShapeFrame(MedialAxis axis, Vec2 frame) {
+  if (frame == Vec2{0.0}) return axis;
+  for (MatElement& e : axis.elements) {
+    e.start += frame;
+    e.end += frame;
+    e.center += frame;
+  }
+  for (BranchPoint& p : axis.branch_points) p.position += frame;
+  for (MaBranch& b : axis.branches) b.curve.origin += frame;
   return axis;
 }
 
@@ -1447,6 +1500,19 @@ MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params) {
     }
   }
   std::vector<MatElement> elements = matElements(shape);
+  // The axis is computed relative to the shape: a shape far from the origin (a CAD part in world
+  // coordinates) would otherwise lose to cancellation every digit of the coordinates' magnitude beyond
+  // its size, which decides which positions are one branch point (the survey's shapes 10^4 to 10^6
+  // times their size from the origin failed, and one never ended). The frame's origin is the
+  // bounding-box centre rounded to a multiple of the power of two at least the diagonal: the elements'
+  // coordinates less it are then exact (Sterbenz) and come back exactly, a translation of the shape by
+  // such a multiple gives the same axis moved, and a shape about the origin keeps the frame it had.
+  const Vec2 frame = frameOrigin(shape.boundingBox());
+  for (MatElement& e : elements) {
+    e.start -= frame;
+    e.end -= frame;
+    e.center -= frame;
+  }
   const double tol = std::max(params.merge_tolerance, 1e-14) * (diag > 0 ? diag : 1.0);
   // Which positions are one branch point and which elements are at it are tolerance decisions; where
   // nearly co-circular elements make them inconsistent at one tolerance (a circle drawn as dozens of
@@ -1454,8 +1520,8 @@ MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params) {
   // the tolerance it was traced at; the error reported is that of the first.
   MedialAxis first;
   for (const double factor : {1.0, 8.0, 1.0 / 8, 64.0, 1.0 / 64, 512.0, 4096.0}) {
-    MedialAxis axis = traceAxis(elements, diag, tol * factor, params);
-    if (axis.error.empty()) return axis;
+    MedialAxis axis = traceAxis(elements, diag, tol * factor, params, frame);
+    if (axis.error.empty()) return toShapeFrame(std::move(axis), frame);
     if (factor == 1.0) first = std::move(axis);
   }
   return first;
