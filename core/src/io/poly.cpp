@@ -4,6 +4,9 @@
 // warning, since a Shape has no interior constraints.
 #include <matmesh/io.hpp>
 
+#include "../geometry/segment_sweep.hpp"
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -19,6 +22,7 @@ struct Tokens {
   size_t next = 0;
 
   Tokens(std::string_view text, const std::string& n) : name(n) {
+    lines.reserve(std::count(text.begin(), text.end(), '\n') + 1);
     int number = 0;
     size_t pos = 0;
     while (pos <= text.size()) {
@@ -125,20 +129,23 @@ Drawing readPoly(std::string_view text, const std::string& name, const Tolerance
 
   // Faces of the nesting tree: face k is inside loop k and outside its children. The innermost loop
   // around a hole point marks its face void; a loop stays only where material differs across it.
+  // The nesting is one sweep over the segments: a winding-number test of every loop for each loop and
+  // hole point took 43 s for the 101 × 101 plate of 10,000 16-gon holes. Where segments cross, the
+  // nesting is undefined: every loop is kept, and validating them says where they cross.
   const size_t n = loops.size();
-  std::vector<double> area(n);
-  for (size_t i = 0; i < n; ++i) area[i] = std::abs(loops[i].signedArea());
-  auto innermost = [&](Vec2 p, size_t skip) {
-    long best = -1;
-    for (size_t j = 0; j < n; ++j)
-      if (j != skip && windingNumber(loops[j], p) != 0 && (best < 0 || area[j] < area[best])) best = static_cast<long>(j);
-    return best;
-  };
-  std::vector<long> parent(n);
-  for (size_t i = 0; i < n; ++i) parent[i] = innermost(startPoint(loops[i].elements.front()), i);
+  std::vector<std::vector<Vec2>> polygons(n);
+  for (size_t i = 0; i < n; ++i) {
+    for (const auto& e : loops[i].elements) polygons[i].push_back(startPoint(e));
+  }
+  std::vector<int> parent, face;
+  if (!nestPolygons(polygons, hole_points, parent, face)) {
+    d.loops = std::move(loops);
+    d.fill_rule = FillRule::EvenOdd;
+    return d;
+  }
   std::vector<bool> material(n, true);
-  for (Vec2 h : hole_points)
-    if (long f = innermost(h, n); f >= 0) material[f] = false;
+  for (int f : face)
+    if (f >= 0) material[f] = false;
   std::vector<Loop> kept;
   size_t dropped = 0;
   for (size_t i = 0; i < n; ++i) {

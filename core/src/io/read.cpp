@@ -79,6 +79,7 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
     }
   };
   std::unordered_map<Key, std::vector<int>, KeyHash> grid;
+  grid.reserve(2 * n);  // up to one cell per end point: no rehashing as it fills
   std::vector<Vec2> point(2 * n);  // 2i: start of element i, 2i+1: its end
   std::vector<int> root(2 * n);
   auto find = [&](int k) {
