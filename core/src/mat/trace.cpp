@@ -162,6 +162,9 @@ struct Tracer {
   // vertex_node[e]: the boundary node at the end of element e (a reflex vertex element's own), -1
   // where there is none (a loop of one element); handed to the diagram.
   HugeVector<int> vertex_node;
+  // Nodes of more than kWideNode elements: (element, slot) pairs, ascending (see slotAt).
+  static constexpr size_t kWideNode = 16;
+  std::unordered_map<int, std::vector<std::pair<int, int>>> wide_slots;
   // The boundary node at w, an end point of element e.
   int vertexAt(int e, Vec2 w) const {
     if (w == el[e].end) return vertex_node[e];
@@ -293,7 +296,35 @@ struct Tracer {
     attached.add(n.elements.size());
     folded_into.push_back(-1);
     nodes.push_back(std::move(n));
+    indexSlots(id);
     return id;
+  }
+
+  // Node id's slot from element a to element b (see slotOf). A node of many elements (a regular
+  // polygon's centre has one per side, and every branch arriving there looks its slot up) has its
+  // elements' positions sorted in `wide_slots`, found in O(log k) instead of O(k).
+  int slotAt(int id, int a, int b) const {
+    const NodeElements& order = nodes[id].elements;
+    if (order.size() <= kWideNode) return slotOf(order, a, b);
+    const auto& positions = wide_slots.at(id);
+    const int k = static_cast<int>(order.size());
+    for (auto it = std::lower_bound(positions.begin(), positions.end(), std::pair{a, -1});
+         it != positions.end() && it->first == a; ++it) {
+      if (order[(it->second + 1) % k] == b) return it->second;
+    }
+    return -1;
+  }
+  // Keeps wide_slots for node id, whose elements are new.
+  void indexSlots(int id) {
+    const NodeElements& order = nodes[id].elements;
+    if (order.size() <= kWideNode) {
+      wide_slots.erase(id);
+      return;
+    }
+    auto& positions = wide_slots[id];
+    positions.clear();
+    for (int s = 0; s < static_cast<int>(order.size()); ++s) positions.push_back({order[s], s});
+    std::sort(positions.begin(), positions.end());
   }
 
   static int slotOf(const NodeElements& order, int a, int b) {
@@ -376,6 +407,7 @@ struct Tracer {
       now[found] = 1;
     }
     n.elements = order;
+    indexSlots(id);
     attached.assign(id, now);
     for (size_t s = 0; s < order.size(); ++s) {
       if (!now[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
@@ -404,7 +436,7 @@ struct Tracer {
     const int k = static_cast<int>(order.size());
     for (int s = 0; s < k; ++s) {
       if (!attached.get(from, s)) continue;
-      const int slot = slotOf(nodes[to].elements, order[s], order[(s + 1) % k]);
+      const int slot = slotAt(to, order[s], order[(s + 1) % k]);
       if (slot < 0 || attached.get(to, slot)) return false;
       attached.set(to, slot);
     }
@@ -647,14 +679,32 @@ struct Tracer {
     return {least, largest};
   }
 
+  // Whether the piece of bisector b ending at tb ends where the branch's end has been found, at a known
+  // interior node with the branch's elements `right` and `left` adjacent as it arrives: that node's
+  // disc was searched when the node was made and holds no element nearer than its radius, so nothing
+  // reaches through it into the piece's discs, and its own elements, on its rim, end the branch there
+  // (a branch between two of them arriving from elsewhere would not have them adjacent). Its disc is
+  // not searched again: at a regular polygon's centre it holds every side, and each of the n branches
+  // arriving there solved all n (0.74 / 3.2 / 13.5 s for n = 1,000 / 2,000 / 4,000).
+  bool knownEnd(const mat::Bisector& b, double tb, int right, int left, int from, double t_end) const {
+    const Vec2 pe = b.curve.at(tb);
+    if (distance(b.curve.at(t_end), pe) > near()) return false;
+    const int id = findNode(pe, from);
+    if (id < 0 || nodes[id].boundary || std::abs(nodes[id].r - b.r(b.curve, tb)) > near()) return false;
+    return slotAt(id, left, right) >= 0;
+  }
+
   // Solves the elements that may end the branch on bisector b from ta to tb (see trace): those reaching
   // into the disc at tb, the elements following them along their loops while near the piece, and every
   // element of each hole (other than the loops of `right` and `left`, which never lie between them)
   // with its point and its extreme points all near the piece (it lies wholly in the piece's region).
   // Near: within the capsule of the largest radius about a straight piece, or the disc about a curved
   // piece's midpoint wide enough to hold all its discs.
-  template <class Solve, class End> void searchPiece(const mat::Bisector& b, double ta, double tb, int dir, int right,
-                                                     int left, Solve& solveOnce, End& endFound) {
+  // `from` is the branch's start node; endFound gives the parameter of the end found so far (tb where
+  // there is none: `found` says whether there is).
+  template <class Solve, class End, class Found>
+  void searchPiece(const mat::Bisector& b, double ta, double tb, int dir, int right, int left, int from,
+                   Solve& solveOnce, End& endFound, Found& found) {
     const bool straight = b.curve.kind == MaCurve::Kind::Line;
     // The disc at the end: its elements are solved, and the loops through it walked from them below.
     // Where an end turns up within the piece, the piece is cut there and its (smaller) end disc
@@ -666,6 +716,10 @@ struct Tracer {
       inward.clear();
       pending.clear();
       const Vec2 pe = b.curve.at(tb);
+      if (found() && knownEnd(b, tb, right, left, from, endFound())) {
+        inward_radius = -1.0;  // (aroundPoint: no disc searched)
+        break;
+      }
       const double radius = std::max(b.r(b.curve, tb), 0.0) + near();
       inward_centre = pe;
       inward_radius = radius;
@@ -1219,7 +1273,8 @@ struct Tracer {
       }
       const double tb = ta + dir * ds;
       auto endFound = [&] { return std::isfinite(best) ? t0 + dir * best : tb; };
-      if (!empty) searchPiece(bis, ta, tb, dir, right, left, solveOnce, endFound);
+      auto found = [&] { return std::isfinite(best); };
+      if (!empty) searchPiece(bis, ta, tb, dir, right, left, from, solveOnce, endFound, found);
       done += ds;
       if (leaves && done < best) {
         // Where a foot reaches the end of its element, the element continuing from there is as near:
@@ -1269,7 +1324,7 @@ struct Tracer {
       to = addNode(std::move(m));
       const auto& order = nodes[to].elements;
       for (size_t s = 0; s < order.size(); ++s) jobs.push_back({to, order[s], order[(s + 1) % order.size()]});
-    } else if (!nodes[to].boundary && slotOf(nodes[to].elements, left, right) < 0) {
+    } else if (!nodes[to].boundary && slotAt(to, left, right) < 0) {
       // The arriving pair is not adjacent at the node found: the elements at the two computed
       // positions of the vertex differ by what the tolerance admits; the vertex has all of them.
       if (around.empty()) around = aroundPoint(bx, br, left, right, bg);
@@ -1278,7 +1333,7 @@ struct Tracer {
     double t_to = bis.curve.param(nodes[to].x);
     // Arriving, the edge is the one from `left` to `right` counter-clockwise around the end node.
     Node& m = nodes[to];
-    const int found = slotOf(m.elements, left, right);
+    const int found = slotAt(to, left, right);
     if (found < 0 && oneVertex(from, to)) {
       if (!fold(from, to)) return fail("branch points of elements that do not fit together", bx);
       return;
@@ -1400,7 +1455,7 @@ struct Tracer {
     Job j;
     while (error.empty() && nextJob(j)) {
       if (folded_into[j.node] >= 0) continue;
-      const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
+      const int slot = slotAt(j.node, j.right, j.left);
       if (slot < 0 || attached.get(j.node, slot)) continue;
       if (++traced > most) {
         std::ostringstream os;
