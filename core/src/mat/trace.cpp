@@ -685,7 +685,8 @@ struct Tracer {
   // reaches through it into the piece's discs, and its own elements, on its rim, end the branch there
   // (a branch between two of them arriving from elsewhere would not have them adjacent). Its disc is
   // not searched again: at a regular polygon's centre it holds every side, and each of the n branches
-  // arriving there solved all n (0.74 / 3.2 / 13.5 s for n = 1,000 / 2,000 / 4,000).
+  // arriving there solved all n (0.66 / 2.40 / 9.85 s for n = 1,000 / 2,000 / 4,000; 0.08 / 0.13 / 0.17
+  // s without).
   bool knownEnd(const mat::Bisector& b, double tb, int right, int left, int from, double t_end) const {
     const Vec2 pe = b.curve.at(tb);
     if (distance(b.curve.at(t_end), pe) > near()) return false;
