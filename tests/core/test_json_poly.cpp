@@ -100,18 +100,21 @@ TEST_CASE("poly: loops from segments, holes from hole points, comments and any o
 namespace {
 
 // Squares (x0, y0, x1, y1) and hole points as the text of a .poly file.
-std::string polySquares(const std::vector<std::array<double, 4>>& squares, const std::vector<Vec2>& hole_points) {
+std::string polySquares(const std::vector<std::array<double, 4>>& squares,
+                        const std::vector<Vec2>& hole_points) {
   std::ostringstream v, s;
   int k = 0;
   for (const auto& [x0, y0, x1, y1] : squares) {
     const Vec2 p[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
     for (int i = 0; i < 4; ++i) v << 4 * k + i + 1 << " " << p[i].x << " " << p[i].y << "\n";
-    for (int i = 0; i < 4; ++i) s << 4 * k + i + 1 << " " << 4 * k + i + 1 << " " << 4 * k + (i + 1) % 4 + 1 << "\n";
+    for (int i = 0; i < 4; ++i)
+      s << 4 * k + i + 1 << " " << 4 * k + i + 1 << " " << 4 * k + (i + 1) % 4 + 1 << "\n";
     ++k;
   }
   std::ostringstream out;
   out << 4 * k << " 2 0 0\n" << v.str() << 4 * k << " 0\n" << s.str() << hole_points.size() << "\n";
-  for (size_t i = 0; i < hole_points.size(); ++i) out << i + 1 << " " << hole_points[i].x << " " << hole_points[i].y << "\n";
+  for (size_t i = 0; i < hole_points.size(); ++i)
+    out << i + 1 << " " << hole_points[i].x << " " << hole_points[i].y << "\n";
   return out.str();
 }
 
@@ -121,8 +124,8 @@ TEST_CASE("poly: nested loops and hole points, found by one sweep") {
   // A plate with a square hole (its hole point beside an island), the island with a hole of its own
   // (its hole point in the middle), and a square in the plate's material with no hole point: an
   // interior constraint, dropped.
-  const std::string text = polySquares({{0, 0, 10, 10}, {2, 2, 8, 8}, {3, 3, 7, 7}, {4, 4, 6, 6}, {8.5, 8.5, 9.5, 9.5}},
-                                       {{2.5, 2.5}, {5, 5}});
+  const std::string text = polySquares(
+      {{0, 0, 10, 10}, {2, 2, 8, 8}, {3, 3, 7, 7}, {4, 4, 6, 6}, {8.5, 8.5, 9.5, 9.5}}, {{2.5, 2.5}, {5, 5}});
   const io::Drawing d = io::readPoly(text, "nest.poly");
   CHECK(d.loops.size() == 4);
   REQUIRE(d.warnings.size() == 1);
@@ -132,7 +135,9 @@ TEST_CASE("poly: nested loops and hole points, found by one sweep") {
   CHECK(regions[1].area() == doctest::Approx(16 - 4));
   // The same with the outer hole point outside everything: the plate's hole is material too, its
   // boundary and the island's an interior constraint each.
-  const io::Drawing d2 = io::readPoly(polySquares({{0, 0, 10, 10}, {2, 2, 8, 8}, {3, 3, 7, 7}, {4, 4, 6, 6}}, {{20, 20}, {5, 5}}), "nest.poly");
+  const io::Drawing d2 = io::readPoly(
+      polySquares({{0, 0, 10, 10}, {2, 2, 8, 8}, {3, 3, 7, 7}, {4, 4, 6, 6}}, {{20, 20}, {5, 5}}),
+      "nest.poly");
   REQUIRE(d2.loops.size() == 2);
   const auto regions2 = assembleRegions(d2.loops, d2.fill_rule);
   REQUIRE(regions2.size() == 1);

@@ -1212,7 +1212,8 @@ struct Tracer {
     // No piece at all for a down_normal.
     for (double done = down_normal ? best : 0.0; done < best && done < s_max; ++pieces) {
       // Pieces grow by half from at least min_length / 2 where the curve is finite, or end where a foot
-      // leaves: a branch across the whole shape takes a few dozen (22 at most over the core tests), and
+      // leaves: a branch across the whole shape takes a few dozen (22 at most over the medial axis,
+      // offset and command-line tests), and
       // only a numerical fault could make them shrink without end.
       if (pieces > kMaxPieces) {
         return fail("branch of elements " + std::to_string(right) + " and " + std::to_string(left) +
@@ -1443,9 +1444,9 @@ struct Tracer {
   }
 
   // A diagram of n elements has about 3n branches, each traced once but where a branch point gains
-  // elements (2.5 traces per element at most over the core tests); a tracing that keeps finding
+  // elements (2.5 traces per element at most over the medial axis tests); a tracing that keeps finding
   // new branch points, each starting branches of its own, never ends (the survey's triangle with
-  // three square holes 10^6 from the origin had 59,000 nodes for its 25 elements after 10 s). Beyond
+  // three square holes 10^6 from the origin had 59,000 nodes for its 25 elements after 9 s). Beyond
   // this many traces it is an error naming the branch it was at.
   static constexpr long long kTracesPerElement = 16, kTracesLeeway = 1024;
 
@@ -1558,9 +1559,9 @@ MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params) {
   std::vector<MatElement> elements = matElements(shape);
   // The axis is computed relative to the shape: a shape far from the origin (a CAD part in world
   // coordinates) would otherwise lose to cancellation every digit of the coordinates' magnitude beyond
-  // its size, which decides which positions are one branch point (the survey's shapes 10^4 to 10^6
-  // times their size from the origin failed, and one never ended). The frame's origin is the
-  // bounding-box centre rounded to a multiple of the power of two at least the diagonal: the elements'
+  // its size, which decides which positions are one branch point (four of the survey's shapes 10^3 to
+  // 10^6 times their size from the origin failed, one still running after 20 s). The frame's origin is
+  // the bounding-box centre rounded to a multiple of the power of two at least the diagonal: the elements'
   // coordinates less it are then exact (Sterbenz) and come back exactly, a translation of the shape by
   // such a multiple gives the same axis moved, and a shape about the origin keeps the frame it had.
   const Vec2 frame = frameOrigin(shape.boundingBox());
