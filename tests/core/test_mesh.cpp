@@ -71,12 +71,16 @@ TEST_CASE("mesh: every shipped sample meshes into a valid conforming mesh") {
     for (size_t k = 0; k < loaded.regions.size(); ++k) {
       const Meshed m = meshAndCheck(loaded.regions[k], {}, entry.path().filename().string());
       CHECK(m.mesh.triangles.size() > 20);
-      // Spatial addressability: every triangle names a subdomain of the element it says it is in.
+      // Spatial addressability: every triangle names its subdomain and an element under it (one of the
+      // subdomain's boundary, its reflex vertex for a fan).
       for (size_t t = 0; t < m.mesh.triangles.size(); ++t) {
         const int s = m.mesh.triangle_subdomain[t];
         REQUIRE(s >= 0);
         REQUIRE(s < static_cast<int>(m.decomposition.subdomains.size()));
-        CHECK(m.decomposition.subdomains[s].element == m.mesh.triangle_element[t]);
+        const Subdomain& sd = m.decomposition.subdomains[s];
+        bool under = sd.element == m.mesh.triangle_element[t];
+        for (int b : sd.boundary) under = under || m.decomposition.edges[b].element == m.mesh.triangle_element[t];
+        CHECK(under);
       }
     }
   }

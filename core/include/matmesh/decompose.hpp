@@ -15,6 +15,7 @@
 
 #include <matmesh/mat.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -23,15 +24,19 @@ namespace matmesh {
 /// Parameters of the decomposition stage (4.2.2), with their defaults.
 struct DecomposeParams {
   /// Ratio R of an MA branch's length to the largest radius function value on it below which the branch
-  /// is short (4.2.2: "e.g. R < 1/4"): merged with a terminal branch, or eliminated (Fig. 12).
+  /// is short (4.2.2: "e.g. R < 1/4"): the piece facing it is merged with its neighbour.
   double short_branch = 0.25;
-  /// Aspect ratio AR (longest MA side over the largest radius on the subdomain) above which a narrow
-  /// triangular subdomain is reshaped (Fig. 10) or removed (Fig. 11). 3 in the paper.
+  /// Aspect ratio AR (4.2.2; 3 in the paper) above which a piece is narrow: its longer rib over its
+  /// length along the boundary. A narrow piece is merged with its neighbour.
   double max_aspect = 3.0;
-  /// Merge narrow pieces of a Voronoi region into their neighbours (4.2.1). A merged subdomain faces
-  /// several edges of the axis while the subdomains across them may not be merged alike, which the
-  /// fine mesh handles (its nodes are shared edge by edge) but a coarse mesh of one second-order cell per
-  /// subdomain cannot: the coarse mesh is made without it.
+  /// Joints of a loop that turn by less than this many degrees and start no MA branch are artificial
+  /// (those of a curve approximated by lines and arcs, a circle drawn as a polygon): the Voronoi regions
+  /// of the elements on either side are decomposed together, as one region of the chain of elements.
+  double smooth_joint_deg = 10.0;
+  /// Apply the processing rules: narrow pieces merged into their neighbours (4.2.1, 4.2.2), artificial
+  /// joints joined. A merged subdomain faces several edges of the axis while the subdomains across them
+  /// may not be merged alike, which the fine mesh handles (its nodes are shared edge by edge) but a
+  /// coarse mesh of one second-order cell per subdomain cannot: the coarse mesh is made without them.
   bool merge_narrow = true;
 };
 
@@ -64,27 +69,31 @@ struct DecompositionEdge {
   bool operator==(const DecompositionEdge&) const = default;
 };
 
-/// A processing rule of 4.2.2 that changed a subdomain (bits of Subdomain::rules).
+/// A processing rule of 4.2.1 and 4.2.2 that changed a subdomain (bits of Subdomain::rules).
 enum class Rule : unsigned {
-  MergedShortBranch = 1u << 0,   // a short branch merged with the terminal branch it joins
-  EliminatedShortBranch = 1u << 1,  // a short branch between two junctions removed (Fig. 12)
-  MovedApex = 1u << 2,           // the apex of a narrow triangle of a short element moved (Fig. 10)
-  RemovedReflexRegion = 1u << 3, // a narrow region at a reflex vertex shrunk to a segment (Fig. 11)
-  MergedNarrowTriangle = 1u << 4,  // a narrow three-sided subdomain merged into its neighbour (4.2.1)
+  MergedShortBranch = 1u << 0,     // a piece facing a short branch (R) or as narrow (AR) merged
+  MergedNarrowTriangle = 1u << 1,  // a narrow three-sided piece merged into its neighbour (4.2.1)
+  JoinedShortElements = 1u << 2,   // narrow regions of short elements joined across an artificial
+                                   // joint (Fig. 10's narrow subregions of short boundary elements)
+  RemovedReflexRegion = 1u << 3,   // a narrow region at a reflex vertex merged into its neighbours
+                                   // (Fig. 11)
 };
 const char* ruleName(Rule r);
 
 /// A three- or four-sided subdomain. Its boundary, counter-clockwise (material on the left): `boundary`
-/// (along the element from foot a to foot b; -1 for a reflex vertex, whose feet coincide), `rib_b` (from
-/// foot b up to the far edge; -1 when of length zero), `far` (the far edge, walked from rib_b's end to
-/// rib_a's start: several edges where a rule replaced a branch by segments), `rib_a` (down to foot a;
-/// -1 when of length zero). Edges in `far` are walked v0 → v1 unless their index is stored as ~index.
+/// (edges along the boundary from foot a to foot b, several where it crosses artificial joints; empty at
+/// a reflex vertex, whose feet coincide), `rib_b` (from foot b up to the far side; -1 when of length
+/// zero), `far` (the far side, walked from rib_b's end to rib_a's start: several edges where rules
+/// merged pieces), `rib_a` (down to foot a; -1 when of length zero). Edges in `far` are walked v0 → v1
+/// unless their index is stored as ~index. `inner` are the ribs and joint edges inside it (removed by a
+/// rule), as (upper vertex, vertex on the boundary): the mesh keeps them as columns of its strips.
 struct Subdomain {
-  int element = -1;   // the MAT element whose Voronoi region holds it
+  int element = -1;   // the MAT element under most of it (whose Voronoi region holds most of it)
   int branch = -1;    // the MA branch (or Voronoi edge) its far side lies on before any rule
-  int boundary = -1;  // edge index; -1 at a reflex vertex
+  std::vector<int> boundary;
   int rib_a = -1, rib_b = -1;
   std::vector<int> far;  // edge indices, ~index when walked v1 → v0
+  std::vector<std::array<int, 2>> inner;
   int sides = 4;      // 3 or 4
   double length_scale = 0.0;  // the largest radius function value on it (at a constriction: the
                               // radius at its initial branch point when smaller)
@@ -96,10 +105,9 @@ struct Subdomain {
 /// What the processing rules did, for --stats and the viewer.
 struct RuleCounts {
   int merged_short_branches = 0;
-  int eliminated_short_branches = 0;
-  int moved_apexes = 0;
-  int removed_reflex_regions = 0;
   int merged_narrow_triangles = 0;
+  int joined_short_elements = 0;
+  int removed_reflex_regions = 0;
   bool operator==(const RuleCounts&) const = default;
 };
 

@@ -92,7 +92,7 @@ std::vector<std::string> checkDecomposition(const MedialAxis& axis, const Decomp
     const Subdomain& sd = d.subdomains[s];
     // (edge, forward) around the cycle, counter-clockwise.
     std::vector<std::pair<int, bool>> sides;
-    if (sd.boundary >= 0) sides.push_back({sd.boundary, true});
+    for (int e : sd.boundary) sides.push_back({e, true});
     if (sd.rib_b >= 0) sides.push_back({sd.rib_b, false});
     for (int f : sd.far) sides.push_back(f >= 0 ? std::pair{f, true} : std::pair{~f, false});
     if (sd.rib_a >= 0) sides.push_back({sd.rib_a, true});

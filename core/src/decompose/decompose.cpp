@@ -24,16 +24,16 @@ namespace matmesh {
 const char* ruleName(Rule r) {
   switch (r) {
     case Rule::MergedShortBranch: return "merged short branch";
-    case Rule::EliminatedShortBranch: return "eliminated short branch";
-    case Rule::MovedApex: return "moved apex";
-    case Rule::RemovedReflexRegion: return "removed reflex region";
     case Rule::MergedNarrowTriangle: return "merged narrow triangle";
+    case Rule::JoinedShortElements: return "joined short elements";
+    case Rule::RemovedReflexRegion: return "removed reflex region";
   }
   return "?";
 }
 
 namespace {
 
+using detail::Chain;
 using detail::elementLength;
 using detail::Foot;
 using detail::Piece;
@@ -46,6 +46,7 @@ class Builder {
     d_.tolerance = axis.tolerance;
     bp_vertex_.assign(axis.branch_points.size(), -1);
     branch_edge_.assign(axis.branches.size(), -1);
+    chain_index_.assign(axis.elements.size(), -1);
     // Branch points joined by a branch of length zero (a vertex of degree four or more that the axis
     // gives as two of degree three) are one vertex: its feet and ribs would otherwise come twice.
     same_.resize(axis.branch_points.size());
@@ -62,9 +63,10 @@ class Builder {
       if (b.start < 0 || b.end < 0) return fail("closed MA branch (concentric circles) is not decomposed");
     }
     for (int b = 0; b < static_cast<int>(axis_.branches.size()); ++b) addRibBranch(b);
-    for (int region = 0; region < static_cast<int>(axis_.regions.size()); ++region) {
-      if (!addRegion(region)) return std::move(d_);
+    for (const auto& members : chains()) {
+      if (!addChain(members)) return std::move(d_);
     }
+    dropUnusedEdges();
     linkNeighbours();
     return std::move(d_);
   }
@@ -76,6 +78,7 @@ class Builder {
   std::vector<int> same_;         // union-find of coincident branch points
   std::vector<int> bp_vertex_;    // branch point (its representative) -> vertex
   std::vector<int> branch_edge_;  // MA branch -> edge (when it is a far side)
+  std::vector<int> chain_index_;  // element -> its index in the chain being decomposed, else -1
   std::map<std::pair<int, int>, int> feet_;  // (vertex, element) -> foot vertex
   std::map<std::pair<int, int>, int> ribs_;  // (upper vertex, foot vertex) -> rib edge
 
@@ -226,20 +229,94 @@ class Builder {
 
   double radiusAt(int vertex) const { return d_.vertices[vertex].r; }
 
-  // One subdomain from its piece: boundary a → b, rib b → top_b, far side top_b → top_a, rib top_a → a.
-  void addSubdomain(int ei, const Piece& p) {
-    const MatElement& e = axis_.elements[ei];
+  // The direction in which element e leaves its start (at_end false) or arrives at its end.
+  static Vec2 tangent(const MatElement& e, bool at_end) {
+    if (e.kind == MatElement::Kind::Line) return (e.end - e.start) / distance(e.start, e.end);
+    const Vec2 r = (at_end ? e.end : e.start) - e.center;
+    const Vec2 t = perpLeft(r) / norm(r);
+    return e.ccw ? t : -t;
+  }
+
+  // Whether the joint from element e to the next one along its loop is artificial: it turns by less
+  // than the limit and starts no MA branch (a convex vertex below TA has one); a reflex vertex element
+  // joins both its neighbours when the loop turns by less than the limit there.
+  bool smoothJoint(int e) const {
+    const MatElement& a = axis_.elements[e];
+    const MatElement& b = axis_.elements[a.next];
+    const int before = a.kind == MatElement::Kind::ReflexVertex ? a.prev : e;
+    const int after = b.kind == MatElement::Kind::ReflexVertex ? b.next : a.next;
+    if (axis_.elements[before].kind == MatElement::Kind::ReflexVertex ||
+        axis_.elements[after].kind == MatElement::Kind::ReflexVertex)
+      return false;
+    const Vec2 t0 = tangent(axis_.elements[before], true), t1 = tangent(axis_.elements[after], false);
+    const double turn = std::abs(std::atan2(cross(t0, t1), dot(t0, t1)));
+    if (turn > params_.smooth_joint_deg * kPi / 180.0) return false;
+    if (a.kind == MatElement::Kind::ReflexVertex || b.kind == MatElement::Kind::ReflexVertex) return true;
+    const int joint = axis_.half_edges[axis_.regions[e].half_edge].target;
+    return axis_.branch_points[joint].kind == BranchPoint::Kind::BoundaryVertex;
+  }
+
+  // The chains: every loop cut at its joints that are not artificial (at one joint, the sharpest,
+  // when all are: a chain does not close on itself). Without the rules, every element alone.
+  std::vector<std::vector<int>> chains() const {
+    std::vector<std::vector<int>> out;
+    const int n = static_cast<int>(axis_.elements.size());
+    std::vector<char> seen(n, 0);
+    for (int e0 = 0; e0 < n; ++e0) {
+      if (seen[e0]) continue;
+      // This loop's elements, and where to start: after a joint that is not artificial.
+      std::vector<int> loop;
+      int start = -1;
+      size_t steps = 0;
+      for (int e = e0; steps == 0 || e != e0; e = axis_.elements[e].next, ++steps) {
+        loop.push_back(e);
+        if (start < 0 && !(params_.merge_narrow && smoothJoint(axis_.elements[e].prev))) start = e;
+        if (steps > static_cast<size_t>(n)) break;
+      }
+      for (int e : loop) seen[e] = 1;
+      if (start < 0) start = e0;  // every joint artificial: cut at the loop's first element
+      std::vector<int> chain{start};
+      for (int e = axis_.elements[start].next; e != start; e = axis_.elements[e].next) {
+        if (!(params_.merge_narrow && smoothJoint(axis_.elements[e].prev))) {
+          out.push_back(std::move(chain));
+          chain.clear();
+        }
+        chain.push_back(e);
+      }
+      out.push_back(std::move(chain));
+    }
+    return out;
+  }
+
+  // One subdomain from its piece: boundary a → b (an edge per element it crosses), rib b → top_b, far
+  // side top_b → top_a, rib top_a → a.
+  void addSubdomain(const Chain& chain, const Piece& p) {
     Subdomain s;
-    s.element = ei;
     s.branch = p.branch;
     s.rules = p.rules;
+    s.inner = p.inner;
     const int index = static_cast<int>(d_.subdomains.size());
-    if (e.kind != MatElement::Kind::ReflexVertex) {
-      s.boundary = boundaryEdge(ei, p.a, p.b);
-      attach(s.boundary, true, index);
+    double longest = -1.0;
+    const int last_member = static_cast<int>(chain.members.size()) - 1;
+    for (int j = std::min(static_cast<int>(p.a.u), last_member); j <= last_member && j < p.b.u; ++j) {
+      const int ei = chain.members[j];
+      const double lo = std::max(p.a.u, static_cast<double>(j)), hi = std::min(p.b.u, j + 1.0);
+      const double length = chain.length(lo, hi);
+      if (length > longest) {
+        longest = length;
+        s.element = ei;
+      }
+      if (!(length > 0)) continue;
+      const HalfEdge& eh = axis_.half_edges[axis_.regions[ei].half_edge];
+      const Foot from{lo - j, lo == p.a.u ? p.a.vertex : pointVertex(eh.origin)};
+      const Foot to{hi - j, hi == p.b.u ? p.b.vertex : pointVertex(eh.target)};
+      s.boundary.push_back(boundaryEdge(ei, from, to));
+      attach(s.boundary.back(), true, index);
     }
+    if (s.element < 0) s.element = chain.members[std::min(static_cast<int>(p.a.u), last_member)];
+    const int rib_element = s.element;
     if (p.top_b != p.b.vertex) {
-      s.rib_b = rib(p.top_b, p.b.vertex, ei);
+      s.rib_b = rib(p.top_b, p.b.vertex, rib_element);
       attach(s.rib_b, false, index);
     }
     s.length_scale = std::max(radiusAt(p.top_a), radiusAt(p.top_b));
@@ -250,41 +327,69 @@ class Builder {
     }
     s.far = p.far;
     if (p.top_a != p.a.vertex) {
-      s.rib_a = rib(p.top_a, p.a.vertex, ei);
+      s.rib_a = rib(p.top_a, p.a.vertex, rib_element);
       attach(s.rib_a, true, index);
     }
     // The far side counts as one side, except where it alone closes a triangle over the boundary.
     const int ribs = (s.rib_a >= 0) + (s.rib_b >= 0);
     const int far_sides = p.far.empty() ? 0 : (ribs == 0 && p.far.size() >= 2 ? 2 : 1);
-    s.sides = e.kind == MatElement::Kind::ReflexVertex ? 3 : 1 + ribs + far_sides;
+    s.sides = s.boundary.empty() ? 3 : 1 + ribs + far_sides;
     d_.subdomains.push_back(std::move(s));
   }
 
-  bool addRegion(int region) {
-    const VoronoiRegion& vr = axis_.regions[region];
-    const HalfEdge& eh = axis_.half_edges[vr.half_edge];
-    const int ei = eh.index;
-    const MatElement& e = axis_.elements[ei];
-    const bool reflex = e.kind == MatElement::Kind::ReflexVertex;
-    const int first = eh.origin, last = eh.target;
-    pointVertex(first);
-    pointVertex(last);
+  // Whether half-edge `he` is the Voronoi edge at a joint inside the chain (between members i and i + 1,
+  // at the end of member i): not a side of the chain's regions but inside them.
+  bool jointEdge(const HalfEdge& he, const std::vector<int>& members) {
+    if (he.kind != HalfEdge::Kind::Branch || he.twin < 0 || !axis_.branches[he.index].voronoi_edge) return false;
+    const int i = chain_index_[axis_.regions[he.region].element];
+    const int j = chain_index_[axis_.regions[axis_.half_edges[he.twin].region].element];
+    if (i < 0 || j < 0 || std::abs(i - j) != 1) return false;
+    const int joint = axis_.half_edges[axis_.regions[members[std::min(i, j)]].half_edge].target;
+    return find(he.origin) == find(joint) || find(he.target) == find(joint);
+  }
+
+  bool addChain(const std::vector<int>& members) {
+    Chain chain;
+    chain.members = members;
+    chain.prefix.push_back(0.0);
+    for (int e : members) chain.prefix.push_back(chain.prefix.back() + elementLength(axis_.elements[e], 0.0, 1.0));
+    for (size_t i = 0; i < members.size(); ++i) chain_index_[members[i]] = static_cast<int>(i);
+    const int k = static_cast<int>(members.size());
+    const int start_h = axis_.regions[members.back()].half_edge;
+    const int end_h = axis_.regions[members.front()].half_edge;
     std::vector<Piece> pieces;
-    // Walk the branches from the element's end back to its start; feet run from u = 1 down to 0.
-    Foot previous_foot{1.0, pointVertex(last)};
+    // Walk the far side from the chain's end back to its start, stepping over the joint edges; feet
+    // run from U = k down to 0.
+    Foot previous_foot{static_cast<double>(k), pointVertex(axis_.half_edges[start_h].target)};
     size_t steps = 0;
-    for (int h = eh.next; h != vr.half_edge; h = axis_.half_edges[h].next) {
-      if (++steps > axis_.half_edges.size()) {
-        d_ = fail("Voronoi region of element " + std::to_string(ei) + " does not close");
+    for (int h = axis_.half_edges[start_h].next; h != end_h;) {
+      const HalfEdge& he = axis_.half_edges[h];
+      if (++steps > axis_.half_edges.size() || he.kind == HalfEdge::Kind::Element) {
+        d_ = fail("the Voronoi regions of elements " + std::to_string(members.front()) + " to " +
+                  std::to_string(members.back()) + " do not close");
         return false;
       }
-      const HalfEdge& he = axis_.half_edges[h];
-      const Foot b = foot(ei, he.origin, he, first, last);
-      const Foot a = foot(ei, he.target, he, first, last);
+      const int ei = axis_.regions[he.region].element;
+      if (jointEdge(he, members)) {
+        h = axis_.half_edges[he.twin].next;
+        continue;
+      }
+      h = he.next;
+      const int j = chain_index_[ei];
+      const HalfEdge& eh = axis_.half_edges[axis_.regions[ei].half_edge];
+      const MatElement& e = axis_.elements[ei];
+      const bool reflex = e.kind == MatElement::Kind::ReflexVertex;
+      Foot b = foot(ei, he.origin, he, eh.origin, eh.target);
+      Foot a = foot(ei, he.target, he, eh.origin, eh.target);
+      a.u += j;
+      b.u += j;
       const int top_b = pointVertex(he.origin), top_a = pointVertex(he.target);
-      // A pole between the previous half-edge and this one: the sector of the arc between their feet.
-      if (!reflex && previous_foot.vertex != b.vertex && b.u < previous_foot.u) {
-        pieces.push_back({b, previous_foot, top_b, top_b, {}, -1, 0});
+      // A pole or an oblique joint between the previous half-edge and this one: the sector between
+      // their feet, all of it facing one branch point.
+      // (At a chain round a whole loop, cut at one vertex, both ends are that vertex; a reflex vertex
+      // member spans no length, so its feet and its neighbours' there are one point.)
+      if (b.u < previous_foot.u && chain.length(b.u, previous_foot.u) > snap()) {
+        pieces.push_back({b, previous_foot, top_b, top_b, {}, -1, 0, {}});
       }
       previous_foot = a;
       if (top_a == top_b) continue;  // a branch of length zero
@@ -298,15 +403,38 @@ class Builder {
         return false;
       }
       const int far = branchEdge(he.index);
-      pieces.push_back({a, b, top_a, top_b, {d_.edges[far].v0 == top_b ? far : ~far}, he.index, 0});
+      pieces.push_back({a, b, top_a, top_b, {d_.edges[far].v0 == top_b ? far : ~far}, he.index, 0, {}});
     }
-    if (!reflex && previous_foot.vertex != pointVertex(first) && previous_foot.u > 0.0) {
-      d_ = fail("Voronoi region of element " + std::to_string(ei) + " does not reach its start");
+    if (previous_foot.vertex != pointVertex(axis_.half_edges[end_h].origin) && previous_foot.u > 0.0) {
+      d_ = fail("the Voronoi region of element " + std::to_string(members.front()) + " does not reach its start");
       return false;
     }
-    if (params_.merge_narrow) detail::mergeNarrowPieces(axis_, d_, ei, params_, pieces, d_.rules);
-    for (const Piece& p : pieces) addSubdomain(ei, p);
+    if (params_.merge_narrow) detail::mergeNarrowPieces(axis_, d_, chain, params_, pieces, d_.rules);
+    for (const Piece& p : pieces) addSubdomain(chain, p);
+    for (int e : members) chain_index_[e] = -1;
     return true;
+  }
+
+  // Edges made before the chains were known (ribs at artificial joints) and left inside a chain: no
+  // subdomain has them as a side.
+  void dropUnusedEdges() {
+    std::vector<int> renumber(d_.edges.size(), -1);
+    std::vector<DecompositionEdge> kept;
+    for (size_t i = 0; i < d_.edges.size(); ++i) {
+      if (d_.edges[i].left < 0 && d_.edges[i].right < 0) continue;
+      renumber[i] = static_cast<int>(kept.size());
+      kept.push_back(d_.edges[i]);
+    }
+    auto map = [&](int& e) {
+      if (e >= 0) e = renumber[e];
+    };
+    for (Subdomain& s : d_.subdomains) {
+      for (int& b : s.boundary) map(b);
+      map(s.rib_a);
+      map(s.rib_b);
+      for (int& f : s.far) f = f >= 0 ? renumber[f] : ~renumber[~f];
+    }
+    d_.edges = std::move(kept);
   }
 
   void linkNeighbours() {

@@ -34,7 +34,7 @@ CoarseMesh coarseMesh(const MedialAxis& axis, const Decomposition& d) {
     // The sides counter-clockwise as (edge, forward); a second-order side is one edge, so a subdomain
     // whose far side a rule made of several edges is reported rather than written wrongly.
     std::vector<std::pair<int, bool>> sides;
-    if (sd.boundary >= 0) sides.push_back({sd.boundary, true});
+    for (int e : sd.boundary) sides.push_back({e, true});
     if (sd.rib_b >= 0) sides.push_back({sd.rib_b, false});
     for (int f : sd.far) sides.push_back(f >= 0 ? std::pair{f, true} : std::pair{~f, false});
     if (sd.rib_a >= 0) sides.push_back({sd.rib_a, true});
@@ -50,10 +50,10 @@ CoarseMesh coarseMesh(const MedialAxis& axis, const Decomposition& d) {
     m.cells.push_back(std::move(cell));
     m.cell_subdomain.push_back(s);
     m.cell_element.push_back(sd.element);
-    if (sd.boundary >= 0) {
-      const DecompositionEdge& e = d.edges[sd.boundary];
-      const MatElement& el = axis.elements[sd.element];
-      m.boundary.push_back({vertex(e.v0), vertex(e.v1), middle(sd.boundary)});
+    for (int b : sd.boundary) {
+      const DecompositionEdge& e = d.edges[b];
+      const MatElement& el = axis.elements[e.element];
+      m.boundary.push_back({vertex(e.v0), vertex(e.v1), middle(b)});
       m.boundary_tags.push_back({vertex(e.v0), vertex(e.v1), el.loop, el.element});
     }
   }

@@ -27,7 +27,7 @@ std::vector<double> vertexSpacing(const Decomposition& d, const MeshParams& para
       lower(d.edges[edge].v0, spacing);
       lower(d.edges[edge].v1, spacing);
     };
-    touch(s.boundary);
+    for (int b : s.boundary) touch(b);
     touch(s.rib_a);
     touch(s.rib_b);
     for (int f : s.far) touch(f >= 0 ? f : ~f);

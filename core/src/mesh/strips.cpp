@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace matmesh {
 
@@ -72,6 +73,7 @@ class StripMesher {
   Mesh mesh_;
   detail::NodeMotion motion_;
   std::vector<int> vertex_node_;
+  std::vector<char> is_foot_;  // per node, grown as feet are made
   // Nodes of a rib or far side from v0 to v1, with the spacing at each.
   struct EdgeNodes {
     std::vector<int> nodes;
@@ -83,6 +85,14 @@ class StripMesher {
     mesh_.nodes.push_back(p);
     motion_.add(f, slide);
     return static_cast<int>(mesh_.nodes.size()) - 1;
+  }
+
+  // A foot made by a subdomain for one of its columns (not a decomposition vertex): it may slide.
+  int addFoot(Vec2 p) {
+    const int node = addNode(p, NodeFreedom::Fixed);
+    is_foot_.resize(mesh_.nodes.size(), 0);
+    is_foot_[node] = 1;
+    return node;
   }
 
   int vertexNode(int v) {
@@ -151,20 +161,20 @@ class StripMesher {
     return top ? e.spacing.front() : e.spacing.back();
   }
 
-  void triangle(int a, int b, int c, int subdomain) {
+  void triangle(int a, int b, int c, int subdomain, int element) {
     mesh_.triangles.push_back({a, b, c});
     mesh_.triangle_subdomain.push_back(subdomain);
-    mesh_.triangle_element.push_back(d_.subdomains[subdomain].element);
+    mesh_.triangle_element.push_back(element);
   }
 
   // Triangulates the strip between columns l (nearer foot a) and r: triangles cut off one at a time
   // at the corner of largest angle, i.e. choosing the diagonal whose triangle has the smaller largest
   // angle (4.2.4, Fig. 17). Columns may share their bottom (reflex vertex) or top (arc centre) node.
-  void strip(const Column& l, const Column& r, int subdomain) {
+  void strip(const Column& l, const Column& r, int subdomain, int element) {
     const bool shared_bottom = l.front() == r.front(), shared_top = l.back() == r.back();
     size_t i = 0, j = 0;
     if (shared_bottom) {
-      triangle(l[0], r[1], l[1], subdomain);
+      triangle(l[0], r[1], l[1], subdomain, element);
       i = j = 1;
     }
     const size_t p = l.size() - 1 - (shared_top ? 1 : 0), q = r.size() - 1 - (shared_top ? 1 : 0);
@@ -176,14 +186,14 @@ class StripMesher {
         right = up_r < up_l;
       }
       if (right) {
-        triangle(l[i], r[j], r[j + 1], subdomain);
+        triangle(l[i], r[j], r[j + 1], subdomain, element);
         ++j;
       } else {
-        triangle(l[i], r[j], l[i + 1], subdomain);
+        triangle(l[i], r[j], l[i + 1], subdomain, element);
         ++i;
       }
     }
-    if (shared_top && !(shared_bottom && p == 0 && q == 0)) triangle(l[p], r[q], l.back(), subdomain);
+    if (shared_top && !(shared_bottom && p == 0 && q == 0)) triangle(l[p], r[q], l.back(), subdomain, element);
   }
 
   // Interior column from `bottom` to `top` with `count` nodes graded from spacing hb to ht.
@@ -203,50 +213,232 @@ class StripMesher {
     return l + static_cast<int>(std::ceil(static_cast<double>(n - i) * (k - l) / n - 1e-9));
   }
 
-  // The feet of the far side's nodes (tops[1..n-1]) on the element as parameters, increasing from
-  // the a side: by projection (the discrete dual) where it is in order, else by length along the far
-  // side (an approximate axis from a processing rule need not project in order).
-  std::vector<double> footParams(const MatElement& el, const DecompositionEdge& boundary,
-                                 const std::vector<int>& tops) {
-    const int n = static_cast<int>(tops.size()) - 1;
-    std::vector<double> u(n + 1);
-    u[0] = boundary.s0;
-    u[n] = boundary.s1;
-    bool monotone = true;
-    for (int i = 1; i < n; ++i) {
-      u[i] = detail::footParam(el, mesh_.nodes[tops[i]]);
-      if (!(u[i] > u[i - 1])) monotone = false;
+  // A subdomain's boundary as a chain of edges, by length s from foot a (0) to foot b (total).
+  struct BoundaryChain {
+    std::vector<int> edges;
+    std::vector<double> start;  // s where each edge starts, then the total
+    double total() const { return start.back(); }
+    // The edge holding s (the first of two at a joint).
+    size_t edgeAt(double s) const {
+      const size_t j = std::upper_bound(start.begin(), start.end() - 1, s) - start.begin();
+      return std::min(j == 0 ? 0 : j - 1, edges.size() - 1);
     }
-    if (n > 0 && !(u[n] > u[n - 1])) monotone = false;
-    if (!monotone) {
-      std::vector<double> len(n + 1, 0.0);
-      for (int i = 1; i <= n; ++i) len[i] = len[i - 1] + distance(mesh_.nodes[tops[i - 1]], mesh_.nodes[tops[i]]);
-      for (int i = 1; i < n; ++i) u[i] = boundary.s0 + (boundary.s1 - boundary.s0) * len[i] / len[n];
+  };
+
+  BoundaryChain boundaryChain(const Subdomain& sd) const {
+    BoundaryChain c;
+    c.start.push_back(0.0);
+    for (int b : sd.boundary) {
+      const DecompositionEdge& e = d_.edges[b];
+      c.edges.push_back(b);
+      c.start.push_back(c.start.back() + detail::elementLength(axis_.elements[e.element], e.s0, e.s1));
     }
-    return u;
+    return c;
   }
 
-  // A column to be: its bottom and top nodes and the spacing at each.
+  // Local parameter (0..1 from v0 to v1) of the foot of p on boundary edge `edge`, and the distance.
+  std::pair<double, double> footOnEdge(int edge, Vec2 p) const {
+    const DecompositionEdge& e = d_.edges[edge];
+    const MatElement& el = axis_.elements[e.element];
+    const double span = e.s1 - e.s0;
+    const double u = std::clamp(detail::footParam(el, p), std::min(e.s0, e.s1), std::max(e.s0, e.s1));
+    return {span != 0 ? (u - e.s0) / span : 0.0, distance(p, detail::elementPoint(el, u))};
+  }
+
+  // The point at s on the chain, the edge it is on and its local parameter there.
+  Vec2 chainPoint(const BoundaryChain& c, double s, size_t* edge = nullptr, double* local = nullptr) const {
+    const size_t j = c.edgeAt(s);
+    const double len = c.start[j + 1] - c.start[j];
+    const double u = len > 0 ? std::clamp((s - c.start[j]) / len, 0.0, 1.0) : 0.0;
+    if (edge) *edge = j;
+    if (local) *local = u;
+    return edgePoint(axis_, d_, d_.edges[c.edges[j]], u);
+  }
+
+  double chainSpacing(const BoundaryChain& c, double s) const {
+    const size_t j = c.edgeAt(s);
+    const DecompositionEdge& e = d_.edges[c.edges[j]];
+    const double len = c.start[j + 1] - c.start[j];
+    const double u = len > 0 ? std::clamp((s - c.start[j]) / len, 0.0, 1.0) : 0.0;
+    return h_[e.v0] + u * (h_[e.v1] - h_[e.v0]);
+  }
+
+  // A column to be: where its bottom is along the boundary, its bottom node (-1: to be made at s), its
+  // top node and the index of that top along the far side, and the spacing at both ends.
   struct ColumnEnds {
-    int bottom, top;
+    double s;
+    int bottom, top, top_index;
     double hb, ht;
   };
 
+  // The interior columns of a subdomain with a boundary, from the a side to the b side: one up to each
+  // node of the far side from its foot (the discrete dual), those kept from ribs that rules removed,
+  // one at each joint of the chain, and fans where the boundary is longer than the far side between two
+  // feet (a convex arc) or where feet crowd (a concave one: they share their bottom).
+  std::vector<ColumnEnds> interiorColumns(const Subdomain& sd, const BoundaryChain& c, const std::vector<int>& tops,
+                                          const std::vector<int>& top_branch, const std::vector<double>& top_spacing) {
+    const int n = static_cast<int>(tops.size()) - 1;
+    // Where the chain's vertices are (s), and which of its edges lie on each element: a foot is found on
+    // the elements of the branch it comes from, never by a search along the whole chain.
+    std::unordered_map<int, double> vertex_s;
+    std::unordered_map<int, std::vector<size_t>> on_element;
+    for (size_t j = 0; j < c.edges.size(); ++j) {
+      const DecompositionEdge& e = d_.edges[c.edges[j]];
+      vertex_s.emplace(e.v0, c.start[j]);
+      vertex_s[e.v1] = c.start[j + 1];
+      on_element[e.element].push_back(j);
+    }
+    auto sOnEdge = [&](size_t j, Vec2 p) {
+      return c.start[j] + footOnEdge(c.edges[j], p).first * (c.start[j + 1] - c.start[j]);
+    };
+    // The foot of a node of a branch between elements: on whichever of them the chain has (the nearer,
+    // among those not behind `after`); a reflex vertex is its own foot.
+    auto footOf = [&](int node, int branch, double after) {
+      const Vec2 p = mesh_.nodes[node];
+      double best_s = -1.0, best_d = 0.0;
+      if (branch < 0) return best_s;
+      const MaBranch& b = axis_.branches[branch];
+      for (int el : {b.element_a, b.element_b}) {
+        const MatElement& e = axis_.elements[el];
+        std::vector<double> candidates;
+        if (e.kind == MatElement::Kind::ReflexVertex) {
+          for (const auto& [v, vs] : vertex_s)
+            if (distance(d_.vertices[v].position, e.center) <= d_.tolerance) candidates.push_back(vs);
+        } else if (auto it = on_element.find(el); it != on_element.end()) {
+          for (size_t j : it->second) candidates.push_back(sOnEdge(j, p));
+        }
+        for (double cs : candidates) {
+          const double dist = distance(p, chainPoint(c, cs));
+          const bool ahead = cs >= after, best_ahead = best_s >= after;
+          if (best_s < 0 || (ahead && !best_ahead) || (ahead == best_ahead && dist < best_d)) {
+            best_s = cs;
+            best_d = dist;
+          }
+        }
+      }
+      return best_s;
+    };
+    std::unordered_map<int, std::vector<int>> kept;  // top node -> bottom vertices of kept ribs
+    for (const auto& [top, bottom] : sd.inner) kept[vertexNode(top)].push_back(bottom);
+    std::vector<ColumnEnds> out;
+    std::vector<char> fixed;
+    double last_s = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      auto it = kept.find(tops[i]);
+      if (it != kept.end()) {
+        for (int bottom : it->second) {
+          double bs = -1.0;
+          if (auto v = vertex_s.find(bottom); v != vertex_s.end()) {
+            bs = v->second;
+          } else if (auto e = on_element.find(d_.vertices[bottom].element); e != on_element.end()) {
+            for (size_t j : e->second) {
+              const auto [local, dist] = footOnEdge(c.edges[j], d_.vertices[bottom].position);
+              if (dist <= 1e3 * d_.tolerance) bs = c.start[j] + local * (c.start[j + 1] - c.start[j]);
+            }
+          }
+          if (bs < 0) continue;  // not on this chain: cannot be (a rule keeps the ribs it removes)
+          out.push_back({bs, vertexNode(bottom), tops[i], i, 0.0, top_spacing[i]});
+          fixed.push_back(1);
+          last_s = std::max(last_s, bs);
+        }
+      } else if (i > 0 && i < n) {
+        const double fs = footOf(tops[i], top_branch[i], last_s);
+        out.push_back({fs < 0 ? last_s : fs, -1, tops[i], i, 0.0, top_spacing[i]});
+        fixed.push_back(0);
+        last_s = std::max(last_s, out.back().s);
+      }
+    }
+    std::vector<size_t> order(out.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return out[x].s < out[y].s; });
+    bool monotone = true;
+    for (size_t k = 1; k < order.size(); ++k) monotone = monotone && out[order[k]].top_index >= out[order[k - 1]].top_index;
+    if (!monotone) {
+      // The far side does not project in order (an approximate axis): the projected feet by length
+      // along the far side between the fixed ones instead.
+      std::vector<double> along(n + 1, 0.0);
+      for (int i = 1; i <= n; ++i) along[i] = along[i - 1] + distance(mesh_.nodes[tops[i - 1]], mesh_.nodes[tops[i]]);
+      double s0 = 0.0, a0 = 0.0;
+      for (size_t k = 0; k < out.size(); ++k) {
+        if (fixed[k]) {
+          s0 = out[k].s;
+          a0 = along[out[k].top_index];
+          continue;
+        }
+        size_t next = k + 1;
+        while (next < out.size() && !fixed[next]) ++next;
+        const double s1 = next < out.size() ? out[next].s : c.total();
+        const double a1 = next < out.size() ? along[out[next].top_index] : along[n];
+        out[k].s = a1 > a0 ? s0 + (s1 - s0) * (along[out[k].top_index] - a0) / (a1 - a0) : s0;
+      }
+      for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    }
+    std::vector<ColumnEnds> sorted;
+    for (size_t k : order) sorted.push_back(out[k]);
+    // A column at every joint of the chain, up to the top of the column before it.
+    for (size_t j = 1; j < c.edges.size(); ++j) {
+      const int joint = vertexNode(d_.edges[c.edges[j]].v0);
+      bool present = false;
+      for (const auto& col : sorted) present = present || col.bottom == joint;
+      if (present) continue;
+      const double s = c.start[j];
+      size_t at = 0;
+      while (at < sorted.size() && sorted[at].s <= s) ++at;
+      const int top_index = at > 0 ? sorted[at - 1].top_index : 0;
+      sorted.insert(sorted.begin() + static_cast<long>(at), {s, joint, tops[top_index], top_index, 0.0, top_spacing[top_index]});
+    }
+    // Bottoms: made where the feet do not crowd; fans where the boundary is long.
+    std::vector<ColumnEnds> cols;
+    last_s = 0.0;
+    int last_bottom = sd.rib_a >= 0 ? vertexNode(d_.edges[c.edges.front()].v0) : -1;
+    int last_top_index = 0;
+    auto fan = [&](double s_from, double s_to, int top_from, int top_to, bool to_corner_from, bool to_corner_to) {
+      const double h = chainSpacing(c, 0.5 * (s_from + s_to));
+      const int pieces = std::max(1, static_cast<int>(std::lround((s_to - s_from) / h)));
+      for (int k = 1; k < pieces; ++k) {
+        const double s = s_from + (s_to - s_from) * k / pieces;
+        bool to_next = 2 * k > pieces;
+        if (to_corner_from) to_next = true;
+        if (to_corner_to) to_next = false;
+        const int ti = to_next ? top_to : top_from;
+        cols.push_back({s, addFoot(chainPoint(c, s)), tops[ti], ti, chainSpacing(c, s), top_spacing[ti]});
+      }
+    };
+    for (size_t k = 0; k <= sorted.size(); ++k) {
+      const bool end = k == sorted.size();
+      ColumnEnds col = end ? ColumnEnds{c.total(), vertexNode(d_.edges[c.edges.back()].v1), tops[n], n, 0.0, top_spacing[n]}
+                           : sorted[k];
+      fan(last_s, col.s, last_top_index, col.top_index, cols.empty() && sd.rib_a < 0 && last_top_index == 0,
+          end && sd.rib_b < 0);
+      if (end) break;
+      if (col.bottom < 0) {
+        const bool crowded = last_bottom >= 0 && col.s - last_s < 0.5 * chainSpacing(c, col.s);
+        col.bottom = crowded ? last_bottom : addFoot(chainPoint(c, col.s));
+        if (crowded) col.s = last_s;
+      }
+      col.hb = chainSpacing(c, col.s);
+      cols.push_back(col);
+      last_s = col.s;
+      last_bottom = col.bottom;
+      last_top_index = col.top_index;
+    }
+    return cols;
+  }
+
   void meshSubdomain(int s) {
     const Subdomain& sd = d_.subdomains[s];
-    const MatElement& el = axis_.elements[sd.element];
-    const bool reflex = el.kind == MatElement::Kind::ReflexVertex;
-    const DecompositionEdge* boundary = sd.boundary >= 0 ? &d_.edges[sd.boundary] : nullptr;
-    const int va = boundary ? boundary->v0 : d_.edges[sd.rib_a].v1;
-    const int vb = boundary ? boundary->v1 : va;
+    const bool reflex = sd.boundary.empty();
+    const int va = reflex ? d_.edges[sd.rib_a >= 0 ? sd.rib_a : sd.rib_b].v1 : d_.edges[sd.boundary.front()].v0;
+    const int vb = reflex ? va : d_.edges[sd.boundary.back()].v1;
     const int top_a = sd.rib_a >= 0 ? d_.edges[sd.rib_a].v0 : va;
 
     // Tops of the columns from the a side to the b side, with their spacing; a sector's far side is
     // its apex, the top of every column.
-    std::vector<int> tops;
+    std::vector<int> tops, top_branch;
     std::vector<double> top_spacing;
     if (sd.far.empty()) {
       tops = {vertexNode(top_a), vertexNode(top_a)};
+      top_branch = {-1, -1};
       top_spacing = {h_[top_a], h_[top_a]};
     }
     for (auto it = sd.far.rbegin(); it != sd.far.rend(); ++it) {
@@ -257,84 +449,57 @@ class StripMesher {
       for (size_t k = tops.empty() ? 0 : 1; k < count; ++k) {
         const size_t at = forward ? count - 1 - k : k;
         tops.push_back(en.nodes[at]);
+        top_branch.push_back(d_.edges[forward ? *it : ~*it].branch);
         top_spacing.push_back(en.spacing[at]);
       }
     }
 
     const Column first = ribColumn(sd.rib_a, va), last = ribColumn(sd.rib_b, vb);
-    std::vector<ColumnEnds> inner;  // the interior columns, a side to b side
-    const int n = static_cast<int>(tops.size()) - 1;
+    std::vector<ColumnEnds> inner;
+    BoundaryChain chain;
     if (reflex) {
-      for (int i = 1; i < n; ++i) inner.push_back({vertexNode(va), tops[i], h_[va], top_spacing[i]});
+      for (size_t i = 1; i + 1 < tops.size(); ++i)
+        inner.push_back({0.0, vertexNode(va), tops[i], static_cast<int>(i), h_[va], top_spacing[i]});
     } else {
-      const std::vector<double> u = footParams(el, *boundary, tops);
-      const double ha = h_[va], hb = h_[vb];
-      auto spacingAt = [&](double x) {
-        const double w = boundary->s1 == boundary->s0 ? 0.0 : (x - boundary->s0) / (boundary->s1 - boundary->s0);
-        return ha + w * (hb - ha);
-      };
-      double last_u = u[0];
-      for (int i = 0; i < n; ++i) {
-        if (i > 0) {
-          // Where the feet crowd (a concave arc, the far side farther from its centre), columns share
-          // their foot: a fan up to the far side instead of slivers (never a rib of length zero's foot:
-          // its column is a single node).
-          const int previous = inner.empty() ? (sd.rib_a >= 0 ? first.front() : -1) : inner.back().bottom;
-          const double previous_u = inner.empty() ? u[0] : last_u;
-          const bool crowded = detail::elementLength(el, previous_u, u[i]) < 0.5 * spacingAt(u[i]);
-          if (crowded && previous >= 0) {
-            inner.push_back({previous, tops[i], spacingAt(previous_u), top_spacing[i]});
-          } else {
-            inner.push_back({addNode(detail::elementPoint(el, u[i]), NodeFreedom::Fixed), tops[i],
-                             spacingAt(u[i]), top_spacing[i]});
-            last_u = u[i];
-          }
-        }
-        // Where the element is longer than the far side between two feet (a convex arc, the far side
-        // nearer its centre), more boundary nodes, in a fan of columns up to the nearer top (never up
-        // to a corner where a rib has length zero: its column is a single node).
-        const double gap = detail::elementLength(el, u[i], u[i + 1]);
-        const double h = spacingAt(0.5 * (u[i] + u[i + 1]));
-        const int pieces = std::max(1, static_cast<int>(std::lround(gap / h)));
-        for (int k = 1; k < pieces; ++k) {
-          const double x = u[i] + (u[i + 1] - u[i]) * k / pieces;
-          bool to_next = 2 * k > pieces;
-          if (i == 0 && sd.rib_a < 0) to_next = true;
-          if (i + 1 == n && sd.rib_b < 0) to_next = false;
-          const int top = to_next ? i + 1 : i;
-          inner.push_back({addNode(detail::elementPoint(el, x), NodeFreedom::Fixed), tops[top], spacingAt(x),
-                           top_spacing[top]});
-          last_u = x;
-        }
-      }
+      chain = boundaryChain(sd);
+      inner = interiorColumns(sd, chain, tops, top_branch, top_spacing);
     }
     std::vector<Column> columns{first};
+    std::vector<double> bottom_s{0.0};
     const int m = static_cast<int>(inner.size()) + 1;
     const int k = static_cast<int>(first.size()), l = static_cast<int>(last.size());
     for (int i = 1; i < m; ++i) {
       const ColumnEnds& c = inner[i - 1];
       columns.push_back(column(c.bottom, c.top, std::max(2, equation11(i, m, k, l)), c.hb, c.ht));
+      bottom_s.push_back(c.s);
     }
     columns.push_back(last);
-    for (size_t c = 0; c + 1 < columns.size(); ++c) strip(columns[c], columns[c + 1], s);
-    if (!reflex && !sd.far.empty()) {
-      // The feet slide along the boundary between their neighbours (a sector's own boundary nodes
-      // already do).
-      std::vector<int> feet;
-      for (const Column& c : columns)
-        if (feet.empty() || feet.back() != c.front()) feet.push_back(c.front());
-      const double s0 = boundary->s0, span = boundary->s1 - boundary->s0;
-      for (size_t k = 1; k + 1 < feet.size(); ++k) {
-        const double u = span != 0 ? (detail::footParam(el, mesh_.nodes[feet[k]]) - s0) / span : 0.5;
-        motion_.freedom[feet[k]] = NodeFreedom::Slide;
-        motion_.slide[feet[k]] = {sd.boundary, u, feet[k - 1], feet[k + 1]};
-      }
+    bottom_s.push_back(reflex ? 0.0 : chain.total());
+    // The element under each strip and boundary edge: that of the chain edge under its middle.
+    auto elementUnder = [&](size_t c) {
+      if (reflex) return sd.element;
+      return d_.edges[chain.edges[chain.edgeAt(0.5 * (bottom_s[c] + bottom_s[c + 1]))]].element;
+    };
+    for (size_t c = 0; c + 1 < columns.size(); ++c) strip(columns[c], columns[c + 1], s, elementUnder(c));
+    if (reflex) return;
+    // Boundary edges, and the feet made here slide along their chain edge between their neighbours.
+    std::vector<size_t> feet;  // column indices of the distinct bottoms
+    for (size_t c = 0; c < columns.size(); ++c)
+      if (feet.empty() || columns[feet.back()].front() != columns[c].front()) feet.push_back(c);
+    for (size_t f = 0; f + 1 < feet.size(); ++f) {
+      const MatElement& el = axis_.elements[elementUnder(feet[f])];
+      mesh_.boundary.push_back({columns[feet[f]].front(), columns[feet[f + 1]].front(), el.loop, el.element});
     }
-    if (!reflex) {
-      for (size_t c = 0; c + 1 < columns.size(); ++c) {
-        const int a = columns[c].front(), b = columns[c + 1].front();
-        if (a != b) mesh_.boundary.push_back({a, b, el.loop, el.element});
-      }
+    is_foot_.resize(mesh_.nodes.size(), 0);
+    for (size_t f = 1; f + 1 < feet.size(); ++f) {
+      const int node = columns[feet[f]].front();
+      if (!is_foot_[node]) continue;
+      size_t edge = 0;
+      double local = 0.0;
+      chainPoint(chain, bottom_s[feet[f]], &edge, &local);
+      // A foot exactly at a joint is a vertex node, fixed; the others are inside their edge.
+      motion_.freedom[node] = NodeFreedom::Slide;
+      motion_.slide[node] = {chain.edges[edge], local, columns[feet[f - 1]].front(), columns[feet[f + 1]].front()};
     }
   }
 };
