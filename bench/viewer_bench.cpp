@@ -16,8 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <matmesh/approximate.hpp>
-#include <matmesh/io.hpp>
+#include <matmesh/pipeline.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -65,12 +64,16 @@ std::string fmt(const char* format, double v) {
   return text;
 }
 
-// What the medial axis sees of a file: its boundary elements after curve approximation (as the
-// viewer's worker approximates them).
+// What the medial axis sees of a file: its boundary elements after the pipeline's preparation (as the
+// viewer's worker prepares them).
 size_t approximatedElements(const std::string& path) {
+  pipeline::Params params;
+  params.until = pipeline::Stage::Prepare;
+  const pipeline::Result prepared = pipeline::run({path}, params);
+  if (!prepared.ok()) throw std::runtime_error(prepared.error->message);
   size_t n = 0;
-  for (const Shape& region : io::load(path).regions) {
-    const Shape s = approximateCurves(region, kDefaultCurveTolerance);
+  for (const pipeline::Region& region : prepared.regions) {
+    const Shape& s = region.shape;
     n += s.outer.elements.size();
     for (const Loop& h : s.holes) n += h.elements.size();
   }
@@ -243,8 +246,8 @@ std::string report(const Settings& st, const std::string& why_sample, const std:
   lat << "## Threshold angle to picture, " << name(st.glyph) << "\n\nLatency on `" << name(st.glyph) << "`, "
       << why_glyph << ": from setThresholdAngle (the Stage panel slider's call) to the end of the frame that "
       << "draws the new axis, over " << st.changes << " changes of TA; `compute` is the worker's "
-      << "(curve approximation + computeMedialAxis, on its own thread while frames go on), `last frame` "
-      << "the frame that takes the new axis, rebuilds the stage's layers and draws them.\n\n"
+      << "(the pipeline rerun from the medial axis stage, on its own thread while frames go on), "
+      << "`last frame` the frame that takes the new axis, rebuilds the stage's layers and draws them.\n\n"
       << "| stage | latency median ms | max ms | compute median ms | last frame median ms | frames per "
          "change |\n"
       << "| --- | ---: | ---: | ---: | ---: | ---: |\n";

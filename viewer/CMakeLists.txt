@@ -39,8 +39,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
 add_library(matmesh_scene STATIC ${SCENE_SOURCES})
 target_include_directories(matmesh_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# mat_io.hpp (the core's samplers of branches and regions) names nlohmann's forward declarations.
-target_link_libraries(matmesh_scene PUBLIC matmesh nlohmann_json::nlohmann_json)
+target_link_libraries(matmesh_scene PUBLIC matmesh)
 
 # Shaders: shaders/*.glsl become raw string literals in a generated source, rebuilt when one changes.
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
@@ -74,7 +73,9 @@ list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main_window.cpp)
 add_library(matmesh_app STATIC ${APP_SOURCES})
 # Where the Samples menu looks (MATMESH_ASSETS in the environment overrides it at run time).
 target_compile_definitions(matmesh_app PUBLIC MATMESH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(matmesh_app PUBLIC matmesh_render matmesh_imgui_gl3 CLI11::CLI11 Threads::Threads)
+# nlohmann's JSON for File → Export of the medial axis (io::matToJson), as `matmesh mat` writes it.
+target_link_libraries(matmesh_app PUBLIC matmesh_render matmesh_imgui_gl3 CLI11::CLI11 Threads::Threads
+                      nlohmann_json::nlohmann_json)
 
 # The window's GL library must come after the static libraries that call GL on the link line: Debian's
 # toolchain links with --as-needed, which drops a shared library named before its first user (issue 18:

@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 #include <matmesh/approximate.hpp>
+#include <matmesh/pipeline.hpp>
 #include <matmesh/validate.hpp>
 
 #include <cstdio>
@@ -534,7 +535,7 @@ TEST_CASE("approximateCurves: a shape with holes keeps its lines and arcs and cl
   CHECK(std::abs(out.area() - shape.area()) <= abs_tol * shape.perimeter());
 }
 
-TEST_CASE("approximateCurves keeps a valid shape valid: a sliver narrower than the tolerance is refined") {
+TEST_CASE("preparation keeps a valid shape valid: a sliver narrower than the curve tolerance is refined") {
   // A wavy sliver 3e-5 wide: arcs within 1e-4 of each wave cross the other side, the curves do not.
   Shape s;
   s.outer.elements.push_back(Nurbs::bezier({{0, 0}, {0.3, 0.3}, {0.7, -0.3}, {1, 0}}));
@@ -542,17 +543,11 @@ TEST_CASE("approximateCurves keeps a valid shape valid: a sliver narrower than t
   s.outer.elements.push_back(Nurbs::bezier({{1, 3e-5}, {0.7, 3e-5 - 0.3}, {0.3, 3e-5 + 0.3}, {0, 3e-5}}));
   s.outer.elements.push_back(Line{{0, 3e-5}, {0, 0}});
   REQUIRE(validate(s).empty());
-  Shape once;  // each curve approximated once at the tolerance, as before refinement
-  for (const Element& e : s.outer.elements) {
-    if (const auto* c = std::get_if<Nurbs>(&e)) {
-      const auto pieces = approximateCurve(*c, 1e-4 * s.boundingBox().diagonal());
-      once.outer.elements.insert(once.outer.elements.end(), pieces.begin(), pieces.end());
-    } else {
-      once.outer.elements.push_back(e);
-    }
-  }
+  const Shape once = approximateCurves(s, 1e-4);  // each curve approximated once at the tolerance
   CHECK(hasErrors(validate(once)));
-  const Shape refined = approximateCurves(s, 1e-4);
+  std::vector<Issue> issues;
+  const Shape refined = pipeline::approximateValid(s, Tolerances{.curve = 1e-4}, issues);
+  CHECK(issues.empty());
   CHECK(validate(refined).empty());
   CHECK(refined.outer.elements.size() > once.outer.elements.size());
 }

@@ -167,6 +167,23 @@ struct TempDir {
   }
 };
 
+// `command` on every file of tests/data/bad (with `options` after it): exit code 1, one error line
+// naming the file, and nothing written into `dir`.
+void refusesBadInputs(const std::string& command, const std::string& options, const TempDir& dir) {
+  int files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/bad")) {
+    const std::string path = f.path().string();
+    CAPTURE(path);
+    const Run r = run(command + " '" + path + "'" + options);
+    CHECK(r.code == 1);
+    CHECK(countLines(r.err, "error: ") == 1);
+    CHECK(r.err.find("error: " + path + ": ") == 0);
+    CHECK(dir.files() == 0);
+    ++files;
+  }
+  CHECK(files >= 15);
+}
+
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -206,18 +223,7 @@ TEST_CASE("cli: mat writes the rectangle's medial axis as JSON and as SVG") {
 TEST_CASE("cli: mat on bad input gives exit code 1, one error line naming the file, and writes nothing") {
   const TempDir dir("mat-bad");
   const std::string out = (dir.path / "out.json").string();
-  int files = 0;
-  for (const auto& f : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/bad")) {
-    const std::string path = f.path().string();
-    CAPTURE(path);
-    const Run r = run("mat '" + path + "' -o " + out);
-    CHECK(r.code == 1);
-    CHECK(countLines(r.err, "error: ") == 1);
-    CHECK(r.err.find("error: " + path + ": ") == 0);
-    CHECK(dir.files() == 0);
-    ++files;
-  }
-  CHECK(files >= 15);
+  refusesBadInputs("mat", " -o " + out, dir);
   const Run missing = run("mat /nonexistent/shape.json -o " + out);
   CHECK(missing.code == 1);
   CHECK(dir.files() == 0);
@@ -241,4 +247,90 @@ TEST_CASE("cli: mat of an unwritable output is an input error naming the output"
   CHECK(r.code == 1);
   CHECK(countLines(r.err, "error: ") == 1);
   CHECK(r.err.find("error: /nonexistent/dir/out.json: ") == 0);
+}
+
+TEST_CASE("cli: mesh with bad usage gives exit code 2 and writes nothing") {
+  const TempDir dir("mesh-usage");
+  const std::string input = std::string(MATMESH_ASSETS) + "/rectangle.json";
+  const std::string out = " -o " + (dir.path / "x.msh").string();
+  CHECK(run("mesh " + input).code == 2);  // no -o
+  CHECK(run("mesh" + out).code == 2);     // no input
+  CHECK(run("mesh " + input + " -o " + (dir.path / "x.png").string()).code == 2);
+  for (const char* bad :
+       {"--size 0", "--size -1", "--max-size -1", "--threshold-angle 200", "--max-aspect 0.5",
+        "--short-branch -1", "--smooth -1", "--smooth 1.5", "--refine-near x", "--refine-near 1:a",
+        "--refine-near -1", "--refine-factor 1", "--refine-factor 0", "--msh-version 3.0",
+        "--curve-tolerance 0", "--stats x.txt", "--frobnicate"}) {
+    CAPTURE(bad);
+    const Run r = run("mesh " + input + out + " " + bad);
+    CHECK(r.code == 2);
+    CHECK(countLines(r.err, "error: ") == 0);  // a usage message, not an input error
+  }
+  CHECK(dir.files() == 0);
+  const Run h = run("mesh --help");
+  CHECK(h.code == 0);
+  CHECK(h.out.find("--refine-near") != std::string::npos);
+}
+
+TEST_CASE("cli: mesh on bad input gives exit code 1, one error line naming the file, and writes nothing") {
+  const TempDir dir("mesh-bad");
+  const std::string out = (dir.path / "out.msh").string(), stats = (dir.path / "stats.json").string();
+  refusesBadInputs("mesh", " -o " + out + " --stats " + stats, dir);
+  CHECK(run("mesh /nonexistent/shape.json -o " + out).code == 1);
+  // A refinement target the shape does not have: the rectangle has no hole 3 and its outer loop no
+  // element 9.
+  const std::string input = std::string(MATMESH_ASSETS) + "/rectangle.json";
+  for (const char* target : {"3", "0:9"}) {
+    CAPTURE(target);
+    const Run r = run("mesh " + input + " -o " + out + " --stats " + stats + " --refine-near " + target);
+    CHECK(r.code == 1);
+    CHECK(countLines(r.err, "error: ") == 1);
+    CHECK(r.err.find("error: " + input + ": --refine-near " + target + ": ") == 0);
+  }
+  CHECK(dir.files() == 0);
+}
+
+// Needs the decomposition, the mesh and the writers (decompose.hpp, mesh.hpp, mesh_io.hpp).
+TEST_CASE("cli: mesh writes the rectangle's mesh and its stats, the same bytes every time") {
+  const TempDir dir("mesh");
+  const std::string input = std::string(MATMESH_ASSETS) + "/rectangle.json";
+  const Run r = run("mesh " + input + " -o " + (dir.path / "rect.msh").string() + " --stats " +
+                    (dir.path / "stats.json").string());
+  REQUIRE(r.code == 0);
+  CHECK(r.err.empty());
+  CHECK(dir.files() == 2);
+  const auto s = nlohmann::json::parse(slurp(dir.path / "stats.json"));
+  for (const char* key :
+       {"nodes", "triangles", "min_angle_deg", "max_angle_deg", "mean_radius_ratio", "min_radius_ratio",
+        "mesh_area", "domain_area", "subdomains", "branch_points", "rules", "seconds", "regions"})
+    CHECK_MESSAGE(s.contains(key), key);
+  CHECK(s["nodes"].get<int>() > 0);
+  CHECK(s["triangles"].get<int>() > 0);
+  CHECK(s["domain_area"].get<double>() == doctest::Approx(8.0).epsilon(1e-12));
+  CHECK(s["mesh_area"].get<double>() == doctest::Approx(8.0).epsilon(1e-9));
+  CHECK(s["min_angle_deg"].get<double>() > 0);
+  CHECK(s["max_angle_deg"].get<double>() < 180);
+  CHECK(s["min_radius_ratio"].get<double>() <= s["mean_radius_ratio"].get<double>());
+  const auto& sub = s["subdomains"];
+  CHECK(sub["count"].get<int>() == sub["by_sides"]["3"].get<int>() + sub["by_sides"]["4"].get<int>());
+  CHECK(s["branch_points"]["convex_vertex"] == 4);
+  for (const char* key : {"merged_short_branches", "eliminated_short_branches", "moved_apexes",
+                          "removed_reflex_regions", "merged_narrow_triangles"})
+    CHECK_MESSAGE(s["rules"].contains(key), key);
+  for (const char* stage : {"read", "prepare", "mat", "decompose", "mesh", "write"})
+    CHECK_MESSAGE(s["seconds"][stage].get<double>() >= 0, stage);
+  REQUIRE(s["regions"].size() == 1);
+  CHECK(s["regions"][0]["triangles"] == s["triangles"]);
+
+  const Run again = run("mesh " + input + " -o " + (dir.path / "again.msh").string());
+  REQUIRE(again.code == 0);
+  CHECK(slurp(dir.path / "again.msh") == slurp(dir.path / "rect.msh"));
+
+  const Run coarse =
+      run("mesh " + input + " --coarse --msh-version 2.2 -o " + (dir.path / "coarse.msh").string() +
+          " --stats " + (dir.path / "coarse.json").string());
+  REQUIRE(coarse.code == 0);
+  const auto c = nlohmann::json::parse(slurp(dir.path / "coarse.json"));
+  CHECK(c["coarse"] == true);
+  CHECK(c["triangles"].get<int>() + c["quadrilaterals"].get<int>() == c["subdomains"]["count"].get<int>());
 }

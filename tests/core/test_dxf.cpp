@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "test_util.hpp"
+
 using namespace matmesh;
 
 namespace {
@@ -77,14 +79,15 @@ TEST_CASE("dxf drawings from R12 to R2018 give the expected regions and areas, w
   }
 }
 
-TEST_CASE("dxf drawings load through io::load: validated regions with the exact total area") {
+TEST_CASE("dxf drawings prepare through the pipeline: validated regions with the exact total area") {
   for (const std::string file : {"plate_holes_R2018.dxf", "loose_lines_arcs_R12.dxf", "splines_R2010.dxf",
                                  "ocs_mirrored_R2000.dxf", "regions_R2018.dxf", "ellipses_R2018.dxf"}) {
     INFO(file);
     const auto expected = nlohmann::json::parse(io::readFile(kDir + "expected.json"))[file];
-    const io::Loaded l = io::load(kDir + file);
+    const pipeline::Result l = test::prepareFile(kDir + file);
+    REQUIRE(l.ok());
     double total = 0;
-    for (const Shape& s : l.regions) total += s.area();
+    for (const pipeline::Region& r : l.regions) total += r.input.area();
     CHECK(l.regions.size() == expected["regions"].get<size_t>());
     CHECK(std::abs(total - expected["area"].get<double>()) <= 1e-6 * total);
   }

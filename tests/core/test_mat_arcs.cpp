@@ -6,7 +6,7 @@
 #include <matmesh/approximate.hpp>
 #include <matmesh/io.hpp>
 #include <matmesh/mat.hpp>
-#include <matmesh/mat_io.hpp>
+#include <matmesh/mat_sample.hpp>
 #include <matmesh/validate.hpp>
 
 #include "test_util.hpp"
@@ -84,7 +84,7 @@ std::string bruteForceAxis(const Shape& shape, const MedialAxis& m, int interior
     const double d = boundaryDistance(m, x, &e, &second);
     if (second - d < 1e-4 * diag) continue;
     ++done;
-    if (regions[e].empty()) regions[e] = io::sampleRegion(m, e, 1e-6 * diag);
+    if (regions[e].empty()) regions[e] = sampleRegion(m, e, 1e-6 * diag);
     if (!insidePolygon(regions[e], x)) {
       os << "(" << x.x << ", " << x.y << ") is nearest to element " << e << " but outside its region\n";
       ++problems;
@@ -126,10 +126,11 @@ TEST_CASE("mat arcs: the shipped samples and the glyph outlines pass the brute-f
   std::sort(files.begin(), files.end());
   REQUIRE(files.size() >= 10);
   for (const auto& file : files) {
-    const io::Loaded loaded = io::load(file);
-    for (size_t r = 0; r < loaded.regions.size(); ++r) {
+    const pipeline::Result prepared = test::prepareFile(file);
+    REQUIRE(prepared.ok());
+    for (size_t r = 0; r < prepared.regions.size(); ++r) {
       INFO(file << " region " << r);
-      CHECK(bruteForce(approximateCurves(loaded.regions[r], kDefaultCurveTolerance)) == "");
+      CHECK(bruteForce(prepared.regions[r].shape) == "");
     }
   }
 }
@@ -138,9 +139,10 @@ TEST_CASE("mat arcs: a glyph's nearly tangent arcs are traced at the first toler
   // Traced depth first from the start, the branch of two of its nearly tangent arcs was traced from the
   // branch point at its far end, where their conic is too ill-conditioned to follow ("has no end"); it
   // is traced from their joint, the boundary vertices' branches coming first (nextJob in trace.cpp).
-  const io::Loaded loaded = io::load(std::string(MATMESH_TEST_DATA) + "/svg/glyph_Omega_survey.svg");
-  REQUIRE(loaded.regions.size() == 1);
-  const Shape s = approximateCurves(loaded.regions[0], kDefaultCurveTolerance);
+  const pipeline::Result prepared =
+      test::prepareFile(std::string(MATMESH_TEST_DATA) + "/svg/glyph_Omega_survey.svg");
+  REQUIRE(prepared.regions.size() == 1);
+  const Shape& s = prepared.regions[0].shape;
   const MedialAxis m = computeMedialAxis(s);
   REQUIRE(m.error.empty());
   CHECK(m.tolerance == MatParams{}.merge_tolerance * s.boundingBox().diagonal());
@@ -227,7 +229,8 @@ TEST_CASE("mat arcs: glyph pieces with nearly tangent biarc joints (a font surve
     const std::vector<Shape> regions = assembleRegions(drawing.loops, drawing.fill_rule);
     REQUIRE(regions.size() == 1);
     REQUIRE(validate(regions[0]).empty());
-    CHECK(bruteForce(approximateCurves(normalize(regions[0]), kDefaultCurveTolerance)) == "");
+    std::vector<Issue> issues;
+    CHECK(bruteForce(pipeline::approximateValid(normalize(regions[0]), {}, issues)) == "");
   }
 }
 

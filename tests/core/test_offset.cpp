@@ -361,8 +361,9 @@ TEST_CASE("offset: curved shapes: convex arcs shrink to concentric arcs, concave
 TEST_CASE("offset: the shipped samples, curves approximated, at every stage and between stages") {
   for (const char* name :
        {"rectangle.json", "plate.json", "bracket.json", "cam.json", "washer-and-tab.svg"}) {
-    for (const Shape& region : io::load(std::string(MATMESH_ASSETS) + "/" + name).regions) {
-      const Shape s = normalize(approximateCurves(region));
+    for (const pipeline::Region& region :
+         test::prepareFile(std::string(MATMESH_ASSETS) + "/" + name).regions) {
+      const Shape& s = region.shape;
       const MedialAxis m = axisOf(s);
       INFO(name);
       REQUIRE_FALSE(m.stages.empty());
@@ -392,8 +393,8 @@ TEST_CASE("offset: the reader tests' glyphs and splines at, just below and just 
       const std::string name = f.path().filename().string();
       // The DXF versions of one drawing are the same shapes: one version is enough.
       if (!name.ends_with(".svg") && !name.ends_with("_R2018.dxf")) continue;
-      for (const Shape& region : io::load(f.path().string()).regions) {
-        const Shape s = normalize(approximateCurves(region));
+      for (const pipeline::Region& region : test::prepareFile(f.path().string()).regions) {
+        const Shape& s = region.shape;
         const MedialAxis m = axisOf(s);
         INFO(name);
         // A dozen stages of each, spread over all of them (glyphs have hundreds).

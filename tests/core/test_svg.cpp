@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "test_util.hpp"
+
 using namespace matmesh;
 
 namespace {
@@ -570,7 +572,7 @@ TEST_CASE("svg glyphs: DejaVu Sans letters with holes and a word match fontTools
   CHECK(files == 6);
 }
 
-TEST_CASE("svg glyphs: upright, and a word loads through io::load as regions in reading order") {
+TEST_CASE("svg glyphs: upright, and a word prepares as regions in reading order") {
   // The file maps glyph units by matrix(1 0 0 -1 0 1901), so the baseline is at y = -1901 here: an
   // upright g reaches further above it (x-height) than below it (descender).
   const io::Drawing g = readDoc(io::readFile(std::string(MATMESH_TEST_DATA) + "/svg/glyph_g.svg"));
@@ -579,10 +581,10 @@ TEST_CASE("svg glyphs: upright, and a word loads through io::load as regions in 
   CHECK(box.max.y + 1901 > 2 * (-1901 - box.min.y));
   CHECK(box.min.y < -1901);
 
-  const io::Loaded loaded = io::load(std::string(MATMESH_TEST_DATA) + "/svg/word_Mesh.svg");
+  const pipeline::Result loaded = test::prepareFile(std::string(MATMESH_TEST_DATA) + "/svg/word_Mesh.svg");
   REQUIRE(loaded.regions.size() == 4);
   CHECK(loaded.warnings.empty());
   for (size_t i = 1; i < loaded.regions.size(); ++i)
-    CHECK(loaded.regions[i - 1].boundingBox().min.x < loaded.regions[i].boundingBox().min.x);
-  CHECK(loaded.regions[1].holes.size() == 1);  // the e
+    CHECK(loaded.regions[i - 1].input.boundingBox().min.x < loaded.regions[i].input.boundingBox().min.x);
+  CHECK(loaded.regions[1].input.holes.size() == 1);  // the e
 }

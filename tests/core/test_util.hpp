@@ -2,6 +2,7 @@
 #pragma once
 
 #include <matmesh/curves.hpp>
+#include <matmesh/pipeline.hpp>
 #include <matmesh/shape.hpp>
 #include <matmesh/validate.hpp>
 
@@ -52,6 +53,14 @@ inline std::vector<Vec2> randomStar(std::mt19937& rng, int n, Vec2 c, double r0,
     p.push_back(c + r * Vec2{std::cos(a[i]), std::sin(a[i])});
   }
   return p;
+}
+
+/// The pipeline's preparation stage on a file (read, tidy, validate, normalise, approximate): per region
+/// `input` with its curves, `shape` approximated, or the error.
+inline pipeline::Result prepareFile(const std::string& path) {
+  pipeline::Params params;
+  params.until = pipeline::Stage::Prepare;
+  return pipeline::run({path}, params);
 }
 
 /// The first error validate finds in s, or "".

@@ -21,21 +21,24 @@ using namespace matmesh::test;
 
 namespace {
 
-// io::load of a file holding `text` (it reads by extension), or the error it throws.
+// The preparation stage on a file holding `text` (it reads by extension): the regions as read, the
+// warnings, or the error.
 struct Load {
-  io::Loaded loaded;
+  struct {
+    std::vector<Shape> regions;
+    std::vector<std::string> warnings;
+  } loaded;
   std::string error;
 };
 Load loadText(const std::string& text, const std::string& ext) {
   const auto path =
       std::filesystem::temp_directory_path() / ("matmesh-tolerance-" + std::to_string(::getpid()) + ext);
   std::ofstream(path) << text;
+  const pipeline::Result r = prepareFile(path.string());
   Load l;
-  try {
-    l.loaded = io::load(path.string());
-  } catch (const io::Error& e) {
-    l.error = e.what();
-  }
+  for (const pipeline::Region& region : r.regions) l.loaded.regions.push_back(region.input);
+  l.loaded.warnings = r.warnings;
+  if (r.error) l.error = r.error->message;
   std::filesystem::remove(path);
   return l;
 }

@@ -1,6 +1,6 @@
 // libFuzzer target for the .dxf reader: any input must either read or fail with io::Error; any other
 // exception, crash or hang is a bug (libdime included: the reader must never hand it input that
-// crashes it), in the reader or in the load pipeline's steps after it.
+// crashes it), in the reader or in the pipeline's stages after it.
 #include "fuzz_pipeline.hpp"
 
 #include <cstdint>

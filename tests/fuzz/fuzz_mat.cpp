@@ -1,11 +1,9 @@
-// Fuzz target for the medial axis itself: the bytes are a shape, which the validator screens as it
-// screens a file's, and every valid shape must give a consistent axis (or an error naming the place).
+// Fuzz target for the medial axis itself: the bytes are a shape, which the preparation stage screens as
+// it screens a file's, and every valid shape must give a consistent axis (or an error naming the place).
 // Layout: one byte of flags, then per loop a count byte and per vertex three signed bytes (x, y on a
 // coarse grid, which makes collinear, parallel and co-circular configurations common, and a bulge:
 // 0 a line, else an arc). Loop 0 is the outer loop, the others holes.
 #include "fuzz_pipeline.hpp"
-
-#include <matmesh/validate.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -38,8 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     loops.push_back(std::move(l));
   }
   if (loops.empty()) return 0;
-  Shape s{loops[0], {loops.begin() + 1, loops.end()}};
-  s = normalize(s);
-  if (!hasErrors(validate(s))) exerciseMedialAxis(s);
+  io::Drawing d;
+  d.regions.push_back(Shape{loops[0], {loops.begin() + 1, loops.end()}});
+  exercisePipeline(std::move(d));
   return 0;
 }

@@ -1,40 +1,35 @@
-// What every reader's fuzz target does with a drawing that read: the load pipeline's own steps (tidy,
-// validate, sort into regions), then the medial axis and offset contours of every valid region, none of
-// which may crash, hang or throw on anything a reader returns.
+// What every fuzz target does with a drawing that read: the pipeline (pipeline.hpp) from the drawing on —
+// preparation (tidy, validate, sort into regions, approximate), then the medial axis and the offset
+// contours of small inputs — none of which may crash, hang or throw on anything a reader returns.
 #pragma once
 
-#include <matmesh/approximate.hpp>
-#include <matmesh/io.hpp>
-#include <matmesh/mat.hpp>
+#include <matmesh/pipeline.hpp>
 
-// The medial axis of a valid region, checked by its own invariants; small regions only, so that a run
-// stays fast. An engine error is allowed (it names the place); an axis failing its invariants is not.
-inline void exerciseMedialAxis(const matmesh::Shape& region) {
-  const matmesh::Shape s = matmesh::approximateCurves(region, matmesh::kDefaultCurveTolerance);
-  size_t n = s.outer.elements.size();
-  for (const auto& h : s.holes) n += h.elements.size();
-  if (n > 400) return;
-  const matmesh::MedialAxis m = matmesh::computeMedialAxis(s);
-  // The engine checks its own invariants and says so: a finding for the fuzzer, not a crash.
-  if (m.error.rfind("inconsistent", 0) == 0) __builtin_trap();
-  if (!m.error.empty()) return;
-  double h = 0;
-  for (const auto& stage : m.stages) h = std::max(h, stage.h);
-  matmesh::offsetContours(m, h / 2);
-}
+#include <algorithm>
+#include <utility>
 
-inline void exercisePipeline(matmesh::io::Drawing& d) {
-  for (auto& s : d.regions) {
-    matmesh::tidy(s);
-    matmesh::validate(s);
+inline void exercisePipeline(matmesh::io::Drawing d) {
+  using namespace matmesh;
+  pipeline::Params params;
+  params.until = pipeline::Stage::Prepare;
+  pipeline::Result r = pipeline::run({"fuzz", std::move(d)}, params);
+  if (!r.ok()) return;
+  // Small inputs only, so that a run stays fast.
+  size_t n = 0;
+  for (const pipeline::Region& region : r.regions) {
+    n += region.shape.outer.elements.size();
+    for (const Loop& h : region.shape.holes) n += h.elements.size();
   }
-  if (d.loops.empty()) return;
-  matmesh::Box box;
-  for (const auto& l : d.loops) box.add(l.boundingBox());
-  matmesh::tidy(d.loops, box.diagonal());
-  std::erase_if(d.loops, [](const matmesh::Loop& l) { return l.elements.empty(); });
-  if (d.loops.empty() || matmesh::hasErrors(matmesh::validateLoops(d.loops, box.diagonal()))) return;
-  for (const auto& region : matmesh::assembleRegions(d.loops, d.fill_rule)) {
-    if (!matmesh::hasErrors(matmesh::validate(region))) exerciseMedialAxis(region);
+  if (n > 400) return;
+  params.until = pipeline::Stage::Mat;
+  r = pipeline::rerun(std::move(r), params);
+  for (const pipeline::Region& region : r.regions) {
+    // The engine checks its own invariants and says so: a finding for the fuzzer, not a crash. Any other
+    // engine error is allowed (it names the place).
+    if (region.axis.error.rfind("inconsistent", 0) == 0) __builtin_trap();
+    if (!region.axis.error.empty()) continue;
+    double h = 0;
+    for (const auto& stage : region.axis.stages) h = std::max(h, stage.h);
+    offsetContours(region.axis, h / 2);
   }
 }

@@ -1,5 +1,5 @@
 // libFuzzer target for the .poly reader: any input must either read or fail with io::Error; any other
-// exception, crash or hang is a bug, in the reader or in the load pipeline's steps after it.
+// exception, crash or hang is a bug, in the reader or in the pipeline's stages after it.
 #include "fuzz_pipeline.hpp"
 
 #include <cstdint>

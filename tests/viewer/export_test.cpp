@@ -2,12 +2,11 @@
 // mirrored into SVG's frame, and the distance in the title.
 #include <doctest/doctest.h>
 
+#include <matmesh/offsets_svg.hpp>
 #include <string>
 
-#include "app/offsets_svg.hpp"
-
 using namespace matmesh;
-using namespace matmesh::viewer;
+using namespace matmesh::io;
 
 namespace {
 
@@ -23,7 +22,8 @@ TEST_CASE("offsets svg: an L shape at h = 1, its reflex corner rounded by an arc
   Loop l;
   const std::vector<Vec2> p{{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}};
   for (size_t i = 0; i < p.size(); ++i) l.elements.push_back(Line{p[i], p[(i + 1) % p.size()]});
-  MatDomain d{normalize({l, {}}), {}};
+  pipeline::Region d;
+  d.shape = normalize({l, {}});
   d.axis = computeMedialAxis(d.shape);
   REQUIRE(d.axis.error.empty());
   const std::string svg = offsetsToSvg({d}, 1.0, "L");

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <matmesh/io.hpp>
+#include <matmesh/pipeline.hpp>
 
 #include "app/recent_files.hpp"
 #include "golden_util.hpp"
@@ -146,9 +147,11 @@ TEST_CASE("draw mode: clicks and a drag through the frame code draw a square wit
   CHECK(countColour(shot.image, palette::kInvalid) == 0);
   // What was saved reads back as the same region.
   REQUIRE(fs::exists(saved));
-  const io::Loaded back = io::load(saved.string());
+  pipeline::Params prepare;
+  prepare.until = pipeline::Stage::Prepare;
+  const pipeline::Result back = pipeline::run({saved.string()}, prepare);
   REQUIRE(back.regions.size() == 1);
-  CHECK(back.regions[0].area() == doctest::Approx(shot.regions[0].area()).epsilon(1e-12));
+  CHECK(back.regions[0].input.area() == doctest::Approx(shot.regions[0].area()).epsilon(1e-12));
   REQUIRE(fs::exists(png));
   const Image exported = readPng(png.string());
   CHECK(exported.width == 400);

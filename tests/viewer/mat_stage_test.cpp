@@ -1,12 +1,12 @@
 // The medial axis stages of a running viewer, frame by frame off-screen (no X server): a new threshold
 // angle through the function the Stage panel's slider calls re-runs the axis on the worker and the new
 // axis replaces the old on the canvas (a 16-gon's corners are MA branches at TA 180 and not at TA 150),
-// and an engine error (a hole outside its outer loop, which the engine refuses) shows the error banner
-// over the canvas, names the region in the state and the status line, and draws no axis.
+// and an error of the pipeline (a hole outside its outer loop, which its preparation refuses) shows the
+// error banner over the canvas, names the place in the state and the status line, and draws no axis.
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <matmesh/mat.hpp>
+#include <matmesh/validate.hpp>
 
 #include "golden_util.hpp"
 #include "headless/session.hpp"
@@ -88,10 +88,10 @@ TEST_CASE("threshold angle: a new TA re-runs the axis of a 16-gon and the new on
   CHECK(drawnMaBranches(s) == 16);
 }
 
-TEST_CASE("engine error: a hole outside its outer loop shows the banner and names the region") {
+TEST_CASE("pipeline error: a hole outside its outer loop shows the banner and names the place") {
   const Shape bad{polygon({{0, 0}, {10, 0}, {10, 10}, {0, 10}}),
                   {polygon({{20, 5}, {21, 5}, {21, 6}, {20, 6}})}};
-  REQUIRE_MESSAGE(!computeMedialAxis(bad).error.empty(), "the test needs a shape the engine refuses");
+  REQUIRE_MESSAGE(hasErrors(validate(bad)), "the test needs a shape the pipeline refuses");
   const Color banner = over(palette::kBanner, palette::kBackground);
 
   {
@@ -100,9 +100,10 @@ TEST_CASE("engine error: a hole outside its outer loop shows the banner and name
     settle(session);
     session.frame();  // the banner window sizes itself in its first frame
     const ViewerState& s = session.state();
-    CHECK(s.mat_error.rfind("region 1: ", 0) == 0);
+    // As `matmesh` would say it of a file: the document's name, what and where.
+    CHECK(s.mat_error == "shape: hole lies outside the outer loop, hole 1");
     CHECK(s.message.level == Message::Level::Error);
-    CHECK(s.message.text.rfind("medial axis: region 1: ", 0) == 0);
+    CHECK(s.message.text == "medial axis: " + s.mat_error);
     CHECK(drawnMaBranches(s) == 0);
     const Image shown = session.capture();
     std::filesystem::create_directories(kOutDir);

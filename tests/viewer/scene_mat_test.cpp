@@ -25,7 +25,8 @@ Loop polygon(const std::vector<Vec2>& p) {
 }
 
 MatDomain domain(const Shape& s) {
-  MatDomain d{normalize(s), {}};
+  MatDomain d;
+  d.shape = normalize(s);
   d.axis = computeMedialAxis(d.shape);
   REQUIRE(d.axis.error == "");
   return d;

@@ -7,7 +7,7 @@
 
 namespace matmesh::viewer {
 
-/// True for the extensions io::load reads (.json .svg .dxf .poly, any case).
+/// True for the extensions io::readDrawing reads (.json .svg .dxf .poly, any case).
 bool isShapeFile(const std::string& path);
 
 /// Shape files directly in `dir`, sorted by name; empty when the folder does not exist.

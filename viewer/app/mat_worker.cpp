@@ -1,34 +1,29 @@
 // The medial axis worker thread (mat_worker.hpp).
 #include "app/mat_worker.hpp"
 
-#include <matmesh/approximate.hpp>
-
 #include <chrono>
 
 namespace matmesh::viewer {
 
-MatResult computeDomains(const MatRequest& request) {
+MatResult computeDomains(const MatRequest& request, const pipeline::Result* previous) {
   const auto t0 = std::chrono::steady_clock::now();
   MatResult r;
   r.revision = request.revision;
   r.curve_tolerance = request.curve_tolerance;
   r.threshold_angle_deg = request.threshold_angle_deg;
-  MatParams params;
-  params.threshold_angle_deg = request.threshold_angle_deg;
-  for (size_t i = 0; i < request.regions.size(); ++i) {
-    MatDomain d;
-    std::vector<Issue> issues;
-    d.shape = normalize(approximateCurves(request.regions[i], request.curve_tolerance, &issues));
-    // Curves crossing within the tolerance stay invalid however finely approximated (as in matmesh mat).
-    if (const std::string why = firstError(issues); !why.empty()) {
-      d.axis.error = "approximated by arcs: " + why;
-    } else {
-      d.axis = computeMedialAxis(d.shape, params);
-    }
-    if (!d.axis.error.empty() && r.error.empty())
-      r.error = "region " + std::to_string(i + 1) + ": " + d.axis.error;
-    r.domains.push_back(std::move(d));
+  pipeline::Params params;
+  params.prepare.tolerances.curve = request.curve_tolerance;
+  params.mat.threshold_angle_deg = request.threshold_angle_deg;
+  params.until = pipeline::Stage::Mat;
+  if (previous) {
+    r.pipeline = std::make_shared<const pipeline::Result>(pipeline::rerun(*previous, params));
+  } else {
+    io::Drawing drawing;
+    drawing.regions = request.regions;
+    r.pipeline =
+        std::make_shared<const pipeline::Result>(pipeline::run({request.name, std::move(drawing)}, params));
   }
+  if (r.pipeline->error) r.error = r.pipeline->error->message;
   r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -74,7 +69,10 @@ void MatWorker::run(std::stop_token stop) {
     pending_.reset();
     running_ = true;
     lock.unlock();
-    MatResult result = computeDomains(request);
+    const bool same_regions = last_ && last_revision_ == request.revision;
+    MatResult result = computeDomains(request, same_regions ? last_.get() : nullptr);
+    last_ = result.pipeline;
+    last_revision_ = request.revision;
     lock.lock();
     running_ = false;
     const bool newest = !pending_;  // a request submitted meanwhile supersedes this result

@@ -1,13 +1,15 @@
-// The medial axis off the frame loop: a worker thread runs the core's curve approximation and
-// computeMedialAxis (paper 3.2-3.4) for each region of the document while the window keeps drawing.
-// One request runs at a time; a newer request replaces one still waiting, and the result of a request
-// that was superseded while it ran is dropped, so the picture always ends on the newest parameters.
+// The medial axis off the frame loop: a worker thread runs the core's pipeline (pipeline.hpp: curve
+// approximation, then the medial axis transform of paper 3.2-3.4) for the regions of the document while
+// the window keeps drawing. One request runs at a time; a newer request replaces one still waiting, and
+// the result of a request that was superseded while it ran is dropped, so the picture always ends on
+// the newest parameters. A new threshold angle for the same document reruns the axis only.
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
-#include <matmesh/shape.hpp>
+#include <matmesh/pipeline.hpp>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <stop_token>
@@ -21,6 +23,7 @@ namespace matmesh::viewer {
 
 struct MatRequest {
   std::uint64_t revision = 0;  // the document revision the regions come from
+  std::string name;            // the document's, named in errors
   std::vector<Shape> regions;
   double curve_tolerance = 0.0;      // relative to each region's bounding-box diagonal
   double threshold_angle_deg = 0.0;  // MatParams::threshold_angle_deg
@@ -29,14 +32,19 @@ struct MatRequest {
 struct MatResult {
   std::uint64_t revision = 0;
   double curve_tolerance = 0.0, threshold_angle_deg = 0.0;
-  std::vector<MatDomain> domains;  // one per region, in order
-  std::string error;               // "region K: …" for the first region whose axis failed, else ""
-  double ms = 0.0;                 // wall time of the whole request
+  /// The pipeline's results up to the medial axis, shared with the worker, which reruns from them.
+  std::shared_ptr<const pipeline::Result> pipeline;
+  std::string error;  // the pipeline's error line ("NAME: medial axis of region K: …"), else ""
+  double ms = 0.0;    // wall time of the whole request
+
+  /// One domain per region, in order (none when the preparation failed).
+  const std::vector<MatDomain>& domains() const { return pipeline->regions; }
 };
 
-/// What the worker runs: every region normalised, its curves approximated within the tolerance, and its
-/// medial axis at the threshold angle.
-MatResult computeDomains(const MatRequest& request);
+/// What the worker runs: the pipeline up to the medial axis on the request's regions (prepared again:
+/// tidied, validated, curves approximated within the tolerance), at the threshold angle; from `previous`,
+/// the pipeline's results for the same regions, only the stages whose parameters changed.
+MatResult computeDomains(const MatRequest& request, const pipeline::Result* previous = nullptr);
 
 class MatWorker {
  public:
@@ -64,6 +72,9 @@ class MatWorker {
   std::optional<MatRequest> pending_;
   std::optional<MatResult> done_;
   bool running_ = false;
+  // The worker thread's own: the last result and the document revision it is of, rerun from.
+  std::shared_ptr<const pipeline::Result> last_;
+  std::uint64_t last_revision_ = 0;
   std::jthread thread_;  // last: stopped and joined before the members it uses go
 };
 

@@ -8,15 +8,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <matmesh/approximate.hpp>
 #include <matmesh/io.hpp>
 #include <matmesh/mat_io.hpp>
+#include <matmesh/offsets_svg.hpp>
+#include <matmesh/pipeline.hpp>
 #include <nlohmann/json.hpp>
 
 #include "app/files.hpp"
 #include "app/keys.hpp"
-#include "app/offsets_svg.hpp"
 #include "panels/panels.hpp"
 #include "render/image.hpp"
 #include "scene/draft_layers.hpp"
@@ -94,12 +93,20 @@ void Viewer::setDocument(Document doc) {
 
 bool Viewer::open(const std::string& path) {
   const auto t0 = std::chrono::steady_clock::now();
+  pipeline::Params params;
+  params.until = pipeline::Stage::Prepare;
+  pipeline::Result loaded = pipeline::run({path}, params);
+  if (!loaded.ok()) {
+    // "FILE: what, where", as `matmesh` prints it.
+    s_.load_error = loaded.error->message;
+    post(Message::Level::Error, s_.load_error);
+    return false;
+  }
   try {
-    io::Loaded loaded = io::load(path);
     Document d;
     d.path = path;
     d.name = fs::path(path).filename().string();
-    d.regions = std::move(loaded.regions);
+    for (pipeline::Region& region : loaded.regions) d.regions.push_back(std::move(region.input));
     d.warnings = std::move(loaded.warnings);
     const size_t count = d.regions.size();
     setMode(Mode::View);
@@ -121,7 +128,7 @@ bool Viewer::open(const std::string& path) {
     fitView();
     return true;
   } catch (const std::exception& e) {
-    // io::Error carries "FILE: what, where"; anything else (e.g. a filesystem error) is shown the same.
+    // A filesystem error (the paths derived from the file's name).
     s_.load_error = e.what();
     post(Message::Level::Error, e.what());
     return false;
@@ -141,23 +148,10 @@ bool Viewer::saveJson(const std::string& path) {
     post(Message::Level::Error, "nothing to save: there is no valid shape");
     return false;
   }
-  // Write beside the target and rename, so a failure never leaves a half-written file.
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (out) io::writeJson(out, s_.doc.regions);
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      post(Message::Level::Error, path + ": cannot write the file");
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    post(Message::Level::Error, path + ": cannot write the file");
+  try {
+    io::writeJsonFile(path, s_.doc.regions);
+  } catch (const io::Error& e) {
+    post(Message::Level::Error, e.what());
     return false;
   }
   s_.recent.add(path);
@@ -169,7 +163,10 @@ void Viewer::startDrawing(bool from_current_shape) {
   Draft d;
   if (from_current_shape) {
     std::vector<Shape> arcs;
-    for (const Shape& r : s_.doc.regions) arcs.push_back(approximateCurves(r, s_.curve_tolerance));
+    Tolerances tol;
+    tol.curve = s_.curve_tolerance;
+    std::vector<Issue> issues;
+    for (const Shape& r : s_.doc.regions) arcs.push_back(pipeline::approximateValid(r, tol, issues));
     d = draftFromRegions(arcs);
   }
   s_.tool.reset(std::move(d));
@@ -221,7 +218,8 @@ void Viewer::requestMedialAxis() {
   const bool wanted = needsMedialAxis(s_.stage) && !s_.doc.regions.empty();
   if (wanted && (s_.doc.revision != asked_revision_ || s_.curve_tolerance != asked_tolerance_ ||
                  s_.threshold_angle_deg != asked_angle_)) {
-    worker_.submit({s_.doc.revision, s_.doc.regions, s_.curve_tolerance, s_.threshold_angle_deg});
+    worker_.submit(
+        {s_.doc.revision, s_.doc.name, s_.doc.regions, s_.curve_tolerance, s_.threshold_angle_deg});
     asked_revision_ = s_.doc.revision;
     asked_tolerance_ = s_.curve_tolerance;
     asked_angle_ = s_.threshold_angle_deg;
@@ -234,8 +232,8 @@ void Viewer::takeMedialAxis() {
   if (!r || r->revision != s_.doc.revision) return;
   s_.mat = std::move(r);
   ++s_.mat_serial;
-  s_.events = offsetEvents(s_.mat->domains);
-  s_.largest_radius = largestRadius(s_.mat->domains);
+  s_.events = offsetEvents(s_.mat->domains());
+  s_.largest_radius = largestRadius(s_.mat->domains());
   s_.mat_error = s_.mat->error;
   if (s_.offset_h < 0) s_.offset_h = s_.largest_radius / 3.0;
   s_.offset_h = std::min(s_.offset_h, s_.largest_radius);
@@ -243,7 +241,7 @@ void Viewer::takeMedialAxis() {
   if (isMedialAxisPick(s_.hovered)) s_.hovered = canvas_hover_ = {};
   if (isMedialAxisPick(s_.selected)) s_.selected = {};
   size_t points = 0, branches = 0;
-  for (const MatDomain& d : s_.mat->domains) {
+  for (const MatDomain& d : s_.mat->domains()) {
     points += d.axis.branch_points.size();
     branches += d.axis.branches.size();
   }
@@ -265,12 +263,12 @@ void Viewer::advancePlayback() {
 }
 
 bool Viewer::exportMedialAxis(const std::string& path) {
-  if (!s_.mat || s_.mat->domains.empty() || !s_.mat->error.empty()) {
+  if (!s_.mat || s_.mat->domains().empty() || !s_.mat->error.empty()) {
     post(Message::Level::Error, "nothing to export: there is no medial axis without errors");
     return false;
   }
   std::vector<MedialAxis> axes;
-  for (const MatDomain& d : s_.mat->domains) axes.push_back(d.axis);
+  for (const MatDomain& d : s_.mat->domains()) axes.push_back(d.axis);
   try {
     const std::string source = s_.doc.path.empty() ? s_.doc.name : s_.doc.path;
     io::writeFile(path, fs::path(path).extension() == ".svg"
@@ -285,12 +283,12 @@ bool Viewer::exportMedialAxis(const std::string& path) {
 }
 
 bool Viewer::exportOffsets(const std::string& path) {
-  if (!s_.mat || s_.mat->domains.empty() || s_.offset_h < 0) {
+  if (!s_.mat || s_.mat->domains().empty() || s_.offset_h < 0) {
     post(Message::Level::Error, "nothing to export: there is no medial axis yet");
     return false;
   }
   try {
-    io::writeFile(path, offsetsToSvg(s_.mat->domains, s_.offset_h, s_.doc.name));
+    io::writeFile(path, io::offsetsToSvg(s_.mat->domains(), s_.offset_h, s_.doc.name));
   } catch (const std::exception& e) {
     post(Message::Level::Error, e.what());
     return false;

@@ -5,8 +5,9 @@
 //
 // Frame protocol: platform NewFrame → ImGui::NewFrame → Viewer::frame → Viewer::render → swap.
 //
-// The viewer reads core results and never computes geometry: shapes come from io::load or from the
-// draw mode's draft through the core's validator; what is drawn is built by the scene/ builders.
+// The viewer reads core results and never computes geometry: shapes come from the pipeline's preparation
+// stage (pipeline.hpp) or from the draw mode's draft through the core's validator; what is drawn is built
+// by the scene/ builders.
 #pragma once
 
 #include <chrono>
@@ -98,7 +99,7 @@ struct ViewerState {
   /// The domains of the axis on show, none without one.
   const std::vector<MatDomain>& domains() const {
     static const std::vector<MatDomain> none;
-    return mat ? mat->domains : none;
+    return mat ? mat->domains() : none;
   }
 
   RecentFiles recent;
@@ -128,8 +129,8 @@ class Viewer {
   const ViewerState& state() const { return s_; }
 
   // Commands (menus, panels, shortcuts, the platform).
-  /// Loads a shape file with io::load. On failure the current shape stays and the reader's error is
-  /// shown in the window; returns whether it loaded.
+  /// Loads a shape file through the pipeline's preparation stage. On failure the current shape stays and
+  /// its error is shown in the window; returns whether it loaded.
   bool open(const std::string& path);
   /// Shows regions that come from code rather than a file (tests, the draw mode).
   void show(std::vector<Shape> regions, std::string name);

@@ -38,7 +38,7 @@ Shot renderShot(const ShotOptions& o) {
   shot.selected = s.selected;
   shot.draft = s.tool.draft();
   shot.check = s.check;
-  if (s.mat) shot.domains = s.mat->domains;
+  if (s.mat) shot.domains = s.mat->domains();
   shot.mat_error = s.mat_error;
   shot.offset_h = s.offset_h;
   shot.contours = s.contours;

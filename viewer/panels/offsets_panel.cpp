@@ -74,7 +74,7 @@ void offsetsPanel(Viewer& v) {
     while (clipper.Step()) {
       for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
         const OffsetEvent& e = s.events[size_t(i)];
-        const MedialAxis& m = s.mat->domains[size_t(e.domain)].axis;
+        const MedialAxis& m = s.mat->domains()[size_t(e.domain)].axis;
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::PushID(i);

@@ -1,19 +1,20 @@
-// The medial axis as the viewer holds it: one domain per region of the document, each the shape the
-// MAT saw (curves approximated by lines and arcs, paper 3.2) with its MedialAxis, and the offset
-// stages of all domains merged into one list of events (eq. 8: the effective offset distances H).
+// The medial axis as the viewer holds it: one domain per region of the document, the pipeline's results
+// for it (pipeline.hpp: the shape the MAT saw, curves approximated by lines and arcs, paper 3.2, and its
+// MedialAxis), and the offset stages of all domains merged into one list of events (eq. 8: the
+// effective offset distances H).
 #pragma once
 
 #include <matmesh/mat.hpp>
+#include <matmesh/pipeline.hpp>
 #include <vector>
 
 #include "scene/scene.hpp"
 
 namespace matmesh::viewer {
 
-struct MatDomain {
-  Shape shape;  // normalised, curves approximated: the axis's elements refer to its loops
-  MedialAxis axis;
-};
+/// One region's results: `shape` (normalised, curves approximated: the axis's elements refer to its
+/// loops) and `axis` are what the axis stages draw.
+using MatDomain = pipeline::Region;
 
 /// An offset stage of one domain.
 struct OffsetEvent {

@@ -1,7 +1,7 @@
 // The mat stage's layers (mat_layers.hpp).
 #include "scene/mat_layers.hpp"
 
-#include <matmesh/mat_io.hpp>
+#include <matmesh/mat_sample.hpp>
 
 #include "scene/tessellate.hpp"
 
@@ -41,7 +41,7 @@ void buildMatLayers(Scene& scene, const std::vector<MatDomain>& domains, double 
       Polyline pl;
       pl.pick = PickId::branch(int(d), int(b));
       const bool ma = !m.branches[b].voronoi_edge;
-      for (const glm::dvec3& s : io::sampleBranch(m, int(b), tolerance)) {
+      for (const glm::dvec3& s : sampleBranch(m, int(b), tolerance)) {
         pl.points.push_back({s.x, s.y});
         if (ma) pl.colors.push_back(radiusColor(largest > 0 ? s.z / largest : 0.0));
       }
@@ -62,7 +62,7 @@ std::optional<Disc> discAt(const std::vector<MatDomain>& domains, const PickId& 
                            double tolerance) {
   if (const BranchPoint* p = findBranchPoint(domains, id)) return Disc{p->position, p->h};
   if (!findBranch(domains, id)) return std::nullopt;
-  const auto samples = io::sampleBranch(domains[size_t(id.region)].axis, id.index, tolerance);
+  const auto samples = sampleBranch(domains[size_t(id.region)].axis, id.index, tolerance);
   std::optional<Disc> best;
   double best_d = 0.0;
   for (size_t i = 0; i + 1 < samples.size(); ++i) {

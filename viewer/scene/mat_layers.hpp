@@ -3,7 +3,7 @@
 // largest radius), the Voronoi edges that bound regions without being MA branches thin and grey, the
 // branch points of each kind in a layer of its own (initial, intermediate, final: distinct colours and
 // marker shapes, paper Fig. 3), and the maximal disc at the MA point under the pointer. Curves come
-// from the core's samplers (mat_io.hpp), so what is drawn is what `matmesh mat` writes.
+// from the core's samplers (mat_sample.hpp), so what is drawn is what `matmesh mat` writes.
 #pragma once
 
 #include <optional>

@@ -1,7 +1,7 @@
 // The regions stage's layers (region_layers.hpp).
 #include "scene/region_layers.hpp"
 
-#include <matmesh/mat_io.hpp>
+#include <matmesh/mat_sample.hpp>
 
 namespace matmesh::viewer {
 
@@ -18,13 +18,13 @@ void buildRegionLayers(Scene& scene, const std::vector<MatDomain>& domains, doub
     const MedialAxis& m = domains[d].axis;
     if (!m.error.empty()) continue;
     for (size_t r = 0; r < m.regions.size(); ++r) {
-      fills.fill_rings.push_back(io::sampleRegion(m, int(r), tolerance));
+      fills.fill_rings.push_back(sampleRegion(m, int(r), tolerance));
       fills.ring_colors.push_back(regionColor(m.regions[r].element));
       fills.ring_picks.push_back(PickId::voronoiRegion(int(d), int(r)));
     }
     for (size_t b = 0; b < m.branches.size(); ++b) {
       Polyline pl;
-      for (const glm::dvec3& s : io::sampleBranch(m, int(b), tolerance)) pl.points.push_back({s.x, s.y});
+      for (const glm::dvec3& s : sampleBranch(m, int(b), tolerance)) pl.points.push_back({s.x, s.y});
       edges.lines.push_back(std::move(pl));
     }
   }

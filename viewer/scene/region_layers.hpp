@@ -1,7 +1,7 @@
 // Layers of the `regions` stage: the Voronoi regions (paper 3.3-3.4), one face per boundary element,
 // each filled in a colour of its own element (regionColor) and pickable by the point inside it, and
 // their boundaries (MA branches and Voronoi edges alike) as thin lines. The region outlines are the
-// core's samples of the half-edge cycles (mat_io.hpp's sampleRegion).
+// core's samples of the half-edge cycles (mat_sample.hpp's sampleRegion).
 #pragma once
 
 #include <vector>

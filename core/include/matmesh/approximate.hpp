@@ -3,7 +3,6 @@
 #pragma once
 
 #include <matmesh/shape.hpp>
-#include <matmesh/validate.hpp>
 
 namespace matmesh {
 
@@ -17,17 +16,10 @@ constexpr double kDefaultCurveTolerance = 1e-4;
 /// (or not positive) are raised to that; a curve failing check() gives its end control points' chord.
 std::vector<Element> approximateCurve(const Nurbs& curve, double tolerance);
 
-/// The finest tolerance approximateCurves refines to, relative to the shape's bounding-box diagonal.
-constexpr double kMinRefinedTolerance = 1e-8;
-
-/// Every curve of every loop replaced by its approximation; lines and arcs are kept. `tolerance` is
-/// relative to the shape's bounding-box diagonal. A valid shape stays valid: where the approximation
-/// of a spike or a gap narrower than the tolerance would cross itself or touch another loop, the curves
-/// are approximated ten times finer, down to kMinRefinedTolerance. `issues`, when given, gets what
-/// validate finds in the result where curves were approximated (curves crossing or touching within the
-/// join tolerance stay invalid however finely approximated); a shape without curves is returned as it
-/// is, unchecked.
-Shape approximateCurves(const Shape& shape, double tolerance = kDefaultCurveTolerance,
-                        std::vector<Issue>* issues = nullptr);
+/// Every curve of every loop replaced by its approximation within `tolerance` (relative to the shape's
+/// bounding-box diagonal); lines and arcs are kept. The result is not checked: where the arcs of a spike
+/// or a gap narrower than the tolerance cross, it is invalid (the preparation stage, pipeline.hpp's
+/// approximateValid, refines until it is not).
+Shape approximateCurves(const Shape& shape, double tolerance = kDefaultCurveTolerance);
 
 }  // namespace matmesh

@@ -1,4 +1,4 @@
-// Readers and writers (the only place that touches files). Each reader gives regions or throws
+// Readers and writers (the only place that touches files). Each reader gives loops or regions or throws
 // io::Error with one line "FILE: what, where" (line or byte of the file, or loop and element).
 #pragma once
 
@@ -46,19 +46,21 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
                              const std::vector<std::string>* origins = nullptr,
                              std::vector<std::string>* warnings = nullptr);
 
-/// Everything a tool needs from an input file: read by extension (.json .poly .svg .dxf), tidied
-/// (elements shorter than the join tolerance dropped with a warning, tiny gaps closed), loops validated, sorted into regions, each region validated and
-/// normalised. Throws Error on the first problem.
-struct Loaded {
-  std::vector<Shape> regions;
-  std::vector<std::string> warnings;
-};
-Loaded load(const std::string& path, const Tolerances& tol = {});
+/// Reads a file by its extension (.json .poly .svg .dxf, any case) with the reader of that format. Throws
+/// Error for a file that cannot be read, is empty, has another extension or does not parse. Tidying,
+/// validation and sorting loops into regions are the preparation stage's (pipeline.hpp).
+Drawing readDrawing(const std::string& path, const Tolerances& tol = {});
 
 /// Writes regions in the project's JSON format (README, "The JSON shape format").
 void writeJson(std::ostream& out, const std::vector<Shape>& regions);
+/// The same to the file `path`, whole or not at all (writeFile); throws Error("PATH: cannot write …").
+void writeJsonFile(const std::string& path, const std::vector<Shape>& regions);
 
 /// Whole file as bytes; throws Error("PATH: cannot open …").
 std::string readFile(const std::string& path);
+
+/// Writes `text` to `path` through a temporary file (`path` + ".part") renamed into place, so a failure
+/// leaves no half-written file; throws Error("PATH: cannot write …").
+void writeFile(const std::string& path, const std::string& text);
 
 }  // namespace matmesh::io

@@ -41,6 +41,7 @@ struct MatParams {
   /// Branch points closer than this (relative to the bounding-box diagonal) are one branch point; it is
   /// how simultaneous events (a square's four corners meeting at its centre) become one point of degree k.
   double merge_tolerance = 1e-9;
+  bool operator==(const MatParams&) const = default;
 };
 
 /// A boundary element of the MAT (3.2): a line, a circular arc, or a reflex vertex of the boundary

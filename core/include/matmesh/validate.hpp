@@ -13,7 +13,8 @@ struct Tolerances {
   double gap = 1e-6;       // the join tolerance: end points closer are joined, elements shorter are
                            // dropped by tidy, loops closer touch
   double zero = 1e-9;      // degenerate: shorter elements, smaller radii (and areas below its square)
-  double curve = 1e-4;     // curve approximation (approximate.hpp)
+  double curve = 1e-4;     // curve approximation (approximate.hpp's kDefaultCurveTolerance)
+  bool operator==(const Tolerances&) const = default;
 };
 
 /// Where in a shape a problem is: loop -1 is "the shape", 0 the outer loop, k > 0 hole k (1-based in

@@ -27,4 +27,12 @@ void reportingErrors(const std::string& input, const std::function<void()>& run)
   }
 }
 
+bool report(const pipeline::Result& r) {
+  for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  if (r.ok()) return true;
+  std::cerr << "error: " << r.error->message << "\n";
+  setExitCode(1);
+  return false;
+}
+
 }  // namespace matmesh::cli

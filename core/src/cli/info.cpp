@@ -1,9 +1,8 @@
 // `matmesh info INPUT [--json]`: regions, loops, element counts before and after curve approximation,
-// area, bounding box, validity.
+// area, bounding box, validity: the pipeline's preparation stage (pipeline.hpp), reported.
 #include "commands.hpp"
 
-#include <matmesh/approximate.hpp>
-#include <matmesh/io.hpp>
+#include <matmesh/pipeline.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -31,16 +30,20 @@ struct Counts {
 };
 
 void runInfo(const std::string& input, bool as_json, double curve_tolerance) {
-  const io::Loaded loaded = io::load(input);
-  for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
+  pipeline::Params params;
+  params.prepare.tolerances.curve = curve_tolerance;
+  params.until = pipeline::Stage::Prepare;
+  const pipeline::Result prepared = pipeline::run({input}, params);
+  if (!report(prepared)) return;
   nlohmann::json out;
   out["file"] = input;
   out["regions"] = nlohmann::json::array();
   double total = 0;
-  for (const auto& r : loaded.regions) {
+  for (const pipeline::Region& region : prepared.regions) {
+    const Shape& r = region.input;
     Counts before, after;
     before.add(r);
-    after.add(approximateCurves(r, curve_tolerance));
+    after.add(region.shape);
     const Box b = r.boundingBox();
     const double area = r.area();
     total += area;
@@ -58,7 +61,7 @@ void runInfo(const std::string& input, bool as_json, double curve_tolerance) {
     return;
   }
   std::cout.precision(12);
-  std::cout << input << ": " << loaded.regions.size() << " region(s), area " << total << ", valid\n";
+  std::cout << input << ": " << prepared.regions.size() << " region(s), area " << total << ", valid\n";
   size_t i = 0;
   for (const auto& r : out["regions"]) {
     const auto& e = r["elements"];

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   matmesh::cli::addInfo(app);
   matmesh::cli::addMat(app);
+  matmesh::cli::addMesh(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

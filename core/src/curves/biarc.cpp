@@ -692,41 +692,23 @@ std::vector<Element> approximateCurve(const Nurbs& curve, double tolerance) {
   return out;
 }
 
-Shape approximateCurves(const Shape& shape, double tolerance, std::vector<Issue>* issues) {
-  const double diagonal = shape.boundingBox().diagonal();
-  auto approximate = [&](double relative) {
-    auto loop = [&](const Loop& l) {
-      Loop r;
-      for (const Element& e : l.elements) {
-        if (const auto* c = std::get_if<Nurbs>(&e)) {
-          const auto pieces = approximateCurve(*c, relative * diagonal);
-          r.elements.insert(r.elements.end(), pieces.begin(), pieces.end());
-        } else {
-          r.elements.push_back(e);
-        }
+Shape approximateCurves(const Shape& shape, double tolerance) {
+  const double absolute = tolerance * shape.boundingBox().diagonal();
+  auto loop = [&](const Loop& l) {
+    Loop r;
+    for (const Element& e : l.elements) {
+      if (const auto* c = std::get_if<Nurbs>(&e)) {
+        const auto pieces = approximateCurve(*c, absolute);
+        r.elements.insert(r.elements.end(), pieces.begin(), pieces.end());
+      } else {
+        r.elements.push_back(e);
       }
-      return r;
-    };
-    Shape out;
-    out.outer = loop(shape.outer);
-    for (const Loop& h : shape.holes) out.holes.push_back(loop(h));
-    return out;
+    }
+    return r;
   };
-  const auto hasCurves = [](const Loop& l) {
-    return std::any_of(l.elements.begin(), l.elements.end(), [](const Element& e) {
-      return std::holds_alternative<Nurbs>(e);
-    });
-  };
-  if (!hasCurves(shape.outer) && std::none_of(shape.holes.begin(), shape.holes.end(), hasCurves)) return shape;
-  // Arcs within the tolerance of a spike or a gap narrower than it may cross where the curves do not:
-  // ten times finer until the approximation is valid (or the curves themselves are not).
-  Shape out = approximate(tolerance);
-  std::vector<Issue> found = validate(out);
-  for (double finer = tolerance / 10; hasErrors(found) && finer >= kMinRefinedTolerance; finer /= 10) {
-    out = approximate(finer);
-    found = validate(out);
-  }
-  if (issues) *issues = std::move(found);
+  Shape out;
+  out.outer = loop(shape.outer);
+  for (const Loop& h : shape.holes) out.holes.push_back(loop(h));
   return out;
 }
 

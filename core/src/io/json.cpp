@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <ostream>
+#include <sstream>
 
 namespace matmesh::io {
 namespace {
@@ -191,6 +192,12 @@ void writeJson(std::ostream& out, const std::vector<Shape>& regions) {
   }
   // nlohmann writes the shortest decimal form that reads back to the same double.
   out << doc.dump(1) << "\n";
+}
+
+void writeJsonFile(const std::string& path, const std::vector<Shape>& regions) {
+  std::ostringstream text;
+  writeJson(text, regions);
+  writeFile(path, text.str());
 }
 
 }  // namespace matmesh::io

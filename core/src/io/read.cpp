@@ -1,6 +1,6 @@
-// Reading a file by extension, chaining loose elements into loops, and the load pipeline
-// (read → tidy: drop elements shorter than the join tolerance, close tiny gaps → validate loops → sort into
-// regions → validate regions).
+// Reading a file by extension and chaining loose elements into loops: what the readers share. What is
+// done with a drawing once read (tidy, validate, sort into regions) is the preparation stage's
+// (core/src/pipeline/prepare.cpp).
 #include <matmesh/io.hpp>
 
 #include <algorithm>
@@ -26,24 +26,6 @@ std::string lowerExtension(const std::string& path) {
   std::string ext = path.substr(dot);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
-}
-
-Box drawingBox(const std::vector<Loop>& loops) {
-  Box b;
-  for (const auto& l : loops) b.add(l.boundingBox());
-  return b;
-}
-
-// The first error among issues as an io::Error naming the file and, for loose loops, the loop's origin.
-void throwFirstError(const std::vector<Issue>& issues, const std::string& name, const std::string& prefix,
-                     const std::vector<std::string>& origins) {
-  for (const auto& i : issues) {
-    if (i.severity != Issue::Severity::Error) continue;
-    std::string where = i.message();
-    if (i.loose && i.loop >= 0 && static_cast<size_t>(i.loop) < origins.size() && !origins[i.loop].empty())
-      where += " (" + origins[i.loop] + ")";
-    throw Error(name + ": " + where + prefix);
-  }
 }
 
 }  // namespace
@@ -160,43 +142,15 @@ std::vector<Loop> chainLoops(std::vector<Element> elements, double gap, const st
   return loops;
 }
 
-Loaded load(const std::string& path, const Tolerances& tol) {
+Drawing readDrawing(const std::string& path, const Tolerances& tol) {
   const std::string text = readFile(path);
   const std::string ext = lowerExtension(path);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path + ": the file is empty");
-  Drawing d;
-  if (ext == ".json") d = readJson(text, path);
-  else if (ext == ".poly") d = readPoly(text, path, tol);
-  else if (ext == ".svg") d = readSvg(text, path, tol);
-  else if (ext == ".dxf") d = readDxf(text, path, tol);
-  else throw Error(path + ": unsupported input format '" + ext + "' (use .svg, .dxf, .poly or .json)");
-
-  Loaded out;
-  for (auto& w : d.warnings) out.warnings.push_back(path + ": " + w);
-  if (d.regions.empty()) {
-    // Loose loops: check them as a set (crossings between any two), then sort into regions.
-    if (d.loops.empty()) throw Error(path + ": no closed outlines found");
-    const double diagonal = drawingBox(d.loops).diagonal();
-    for (const auto& w : tidy(d.loops, diagonal, tol)) out.warnings.push_back(path + ": " + w.message());
-    std::vector<Loop> loops;
-    std::vector<std::string> origins;
-    for (size_t i = 0; i < d.loops.size(); ++i)
-      if (!d.loops[i].elements.empty()) {
-        loops.push_back(std::move(d.loops[i]));
-        origins.push_back(i < d.loop_origins.size() ? d.loop_origins[i] : "");
-      }
-    throwFirstError(validateLoops(loops, diagonal, tol), path, "", origins);
-    d.regions = assembleRegions(std::move(loops), d.fill_rule);
-    if (d.regions.empty()) throw Error(path + ": no filled region (every loop is a hole under the fill rule)");
-  }
-  for (size_t r = 0; r < d.regions.size(); ++r) {
-    Shape& s = d.regions[r];
-    const std::string suffix = d.regions.size() > 1 ? " of region " + std::to_string(r + 1) : "";
-    for (const auto& w : tidy(s, tol)) out.warnings.push_back(path + ": " + w.message() + suffix);
-    throwFirstError(validate(s, tol), path, suffix, {});
-    out.regions.push_back(normalize(std::move(s)));
-  }
-  return out;
+  if (ext == ".json") return readJson(text, path);
+  if (ext == ".poly") return readPoly(text, path, tol);
+  if (ext == ".svg") return readSvg(text, path, tol);
+  if (ext == ".dxf") return readDxf(text, path, tol);
+  throw Error(path + ": unsupported input format '" + ext + "' (use .svg, .dxf, .poly or .json)");
 }
 
 }  // namespace matmesh::io

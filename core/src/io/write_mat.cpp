@@ -1,10 +1,8 @@
 // Writers of the medial axis transform (Gursoy & Patrikalakis 3.1-3.4): the JSON document and the SVG
-// picture of `matmesh mat`. The exact branch curves (conics) are sampled adaptively, by bisecting their
-// parameter range where a chord strays from the curve, so that the polylines can be drawn and measured
-// without the curve formulas; the end samples are the branch points themselves so that the polylines of
-// one branch point meet exactly.
+// picture of `matmesh mat`, with the exact branch curves (conics) as the polylines of mat_sample.hpp.
 #include <matmesh/io.hpp>
 #include <matmesh/mat_io.hpp>
+#include <matmesh/mat_sample.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -22,36 +20,6 @@ namespace matmesh::io {
 namespace {
 
 using nlohmann::json;
-
-constexpr int kInitialPieces = 8;  // uniform pieces before bisection, so no bulge hides between samples
-constexpr int kMaxDepth = 16;
-constexpr double kMinTolerance = 1e-9;  // relative to the diagonal: keeps the sample count bounded
-
-// Appends to `ts` the parameters after ta up to tb at which f is sampled; the midpoint test is made
-// against half the tolerance because a conic's largest chord deviation need not be at the midpoint.
-template <class F>
-void refine(const F& f, double ta, Vec2 pa, double tb, Vec2 pb, double tol, int depth,
-            std::vector<double>& ts) {
-  const double tm = 0.5 * (ta + tb);
-  const Vec2 pm = f(tm);
-  if (depth < kMaxDepth && distanceToSegment(pm, pa, pb) > 0.5 * tol) {
-    refine(f, ta, pa, tm, pm, tol, depth + 1, ts);
-    refine(f, tm, pm, tb, pb, tol, depth + 1, ts);
-  } else {
-    ts.push_back(tb);
-  }
-}
-
-template <class F>
-std::vector<double> sampleParams(const F& f, double t0, double t1, double tol) {
-  std::vector<double> ts{t0};
-  for (int i = 0; i < kInitialPieces; ++i) {
-    const double ta = t0 + (t1 - t0) * i / kInitialPieces;
-    const double tb = i + 1 == kInitialPieces ? t1 : t0 + (t1 - t0) * (i + 1) / kInitialPieces;
-    refine(f, ta, f(ta), tb, f(tb), tol, 0, ts);
-  }
-  return ts;
-}
 
 Arc toArc(const MatElement& e) { return Arc{e.center, e.radius, e.start, e.end, e.ccw}; }
 
@@ -242,87 +210,7 @@ std::string polylinePoints(const std::vector<glm::dvec3>& s, const Frame& f) {
   return pts;
 }
 
-// sampleBranch and sampleRegion with the tolerance already bounded below.
-std::vector<glm::dvec3> branchSamples(const MedialAxis& axis, int branch, double tolerance) {
-  const MaBranch& b = axis.branches.at(branch);
-  std::vector<double> ts{b.t0, b.t1};
-  if (b.curve.kind != MaCurve::Kind::Line)
-    ts = sampleParams([&](double t) { return b.at(t); }, b.t0, b.t1, tolerance);
-  std::vector<glm::dvec3> out;
-  out.reserve(ts.size());
-  for (double t : ts) {
-    const Vec2 p = b.at(t);
-    out.push_back({p.x, p.y, b.radius(t)});
-  }
-  auto snap = [&](glm::dvec3& s, int point) {
-    if (point < 0) return;
-    const BranchPoint& bp = axis.branch_points.at(point);
-    s = {bp.position.x, bp.position.y, bp.h};
-  };
-  snap(out.front(), b.start);
-  snap(out.back(), b.end);
-  return out;
-}
-
-std::vector<Vec2> regionPolygon(const MedialAxis& axis, int region, double tolerance) {
-  std::vector<Vec2> out;
-  // Consecutive pieces share their end points, up to the axis's own tolerance.
-  auto add = [&](Vec2 p) {
-    if (out.empty() || distance(out.back(), p) > axis.tolerance) out.push_back(p);
-  };
-  const int first = axis.regions.at(region).half_edge;
-  int h = first;
-  size_t steps = 0;
-  do {
-    const HalfEdge& he = axis.half_edges.at(h);
-    if (he.kind == HalfEdge::Kind::Element) {
-      const MatElement& e = axis.elements.at(he.index);
-      if (e.kind == MatElement::Kind::Arc) {
-        const Arc a = toArc(e);
-        for (double t : sampleParams([&](double s) { return a.at(s); }, 0.0, 1.0, tolerance)) add(a.at(t));
-      } else {
-        add(e.start);
-        add(e.end);
-      }
-    } else {
-      auto s = branchSamples(axis, he.index, tolerance);
-      if (he.reversed) std::reverse(s.begin(), s.end());
-      for (const auto& p : s) add({p.x, p.y});
-    }
-    h = he.next;
-  } while (h != first && h >= 0 && ++steps < axis.half_edges.size());
-  if (out.size() > 1 && distance(out.front(), out.back()) <= axis.tolerance) out.pop_back();
-  return out;
-}
-
-// The axis's own tolerance (no walk over its elements: a viewer samples every branch of a big axis),
-// or for an axis without one, kMinTolerance of its diagonal.
-double minTolerance(const MedialAxis& axis) {
-  return axis.tolerance > 0 ? axis.tolerance : kMinTolerance * boundingBox(axis).diagonal();
-}
-
 }  // namespace
-
-Box boundingBox(const MedialAxis& axis) {
-  Box b;
-  for (const auto& e : axis.elements) {
-    if (e.kind == MatElement::Kind::Arc) {
-      b.add(matmesh::boundingBox(Element{toArc(e)}));
-    } else {
-      b.add(e.start);
-      b.add(e.end);
-    }
-  }
-  return b;
-}
-
-std::vector<glm::dvec3> sampleBranch(const MedialAxis& axis, int branch, double tolerance) {
-  return branchSamples(axis, branch, std::max(tolerance, minTolerance(axis)));
-}
-
-std::vector<Vec2> sampleRegion(const MedialAxis& axis, int region, double tolerance) {
-  return regionPolygon(axis, region, std::max(tolerance, minTolerance(axis)));
-}
 
 json matToJson(const std::vector<MedialAxis>& domains, const std::string& file, double threshold_angle_deg) {
   requireNoError(domains);
@@ -359,7 +247,7 @@ json matToJson(const std::vector<MedialAxis>& domains, const std::string& file, 
     for (int i = 0; i < static_cast<int>(m.branches.size()); ++i) {
       const MaBranch& b = m.branches[i];
       json samples = json::array();
-      for (const auto& s : branchSamples(m, i, tol)) samples.push_back(json::array({s.x, s.y, s.z}));
+      for (const auto& s : sampleBranch(m, i, tol)) samples.push_back(json::array({s.x, s.y, s.z}));
       branches.push_back({{"domain", d},
                           {"elements", json::array({b.element_a + e0, b.element_b + e0})},
                           {"curve", kindName(b.curve.kind)},
@@ -370,7 +258,7 @@ json matToJson(const std::vector<MedialAxis>& domains, const std::string& file, 
     }
     for (int r = 0; r < static_cast<int>(m.regions.size()); ++r) {
       json boundary = json::array();
-      for (Vec2 p : regionPolygon(m, r, tol)) boundary.push_back(point(p));
+      for (Vec2 p : sampleRegion(m, r, tol)) boundary.push_back(point(p));
       regions.push_back(
           {{"domain", d}, {"element", m.regions[r].element + e0}, {"boundary", std::move(boundary)}});
     }
@@ -415,7 +303,7 @@ std::string matToSvg(const std::vector<MedialAxis>& domains, const std::string& 
   for (size_t d = 0; d < domains.size(); ++d) {
     const double tol = sampleTolerance(domains[d]);
     for (int i = 0; i < static_cast<int>(domains[d].branches.size()); ++i) {
-      samples[d].push_back(branchSamples(domains[d], i, tol));
+      samples[d].push_back(sampleBranch(domains[d], i, tol));
       if (domains[d].branches[i].voronoi_edge) continue;
       for (const auto& s : samples[d].back()) {
         r_lo = std::min(r_lo, s.z);
@@ -473,7 +361,7 @@ std::string matToSvg(const std::vector<MedialAxis>& domains, const std::string& 
     const double tol = sampleTolerance(m);
     for (int r = 0; r < static_cast<int>(m.regions.size()); ++r) {
       std::string pts;
-      for (Vec2 p : regionPolygon(m, r, tol)) pts += (pts.empty() ? "" : " ") + f.xy(p);
+      for (Vec2 p : sampleRegion(m, r, tol)) pts += (pts.empty() ? "" : " ") + f.xy(p);
       s += "<polygon data-element=\"" + std::to_string(m.regions[r].element + e0) + "\" fill=\"" +
            regionColour(m.regions[r].element + e0) + "\" points=\"" + pts + "\"/>\n";
     }

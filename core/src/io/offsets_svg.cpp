@@ -1,10 +1,11 @@
-// SVG of offset contours (offsets_svg.hpp).
-#include "app/offsets_svg.hpp"
+// SVG of the offset (grass-fire) contours of paper 3.2 at one distance (offsets_svg.hpp), written by the
+// viewer's File → Export.
+#include <matmesh/offsets_svg.hpp>
 
 #include <cstdio>
 #include <sstream>
 
-namespace matmesh::viewer {
+namespace matmesh::io {
 namespace {
 
 // Coordinates with ten significant digits: exact enough to read back, short enough to read.
@@ -54,9 +55,9 @@ void pathData(std::ostream& os, const Loop& loop) {
 
 }  // namespace
 
-std::string offsetsToSvg(const std::vector<MatDomain>& domains, double h, const std::string& title) {
+std::string offsetsToSvg(const std::vector<pipeline::Region>& regions, double h, const std::string& title) {
   Box box;
-  for (const MatDomain& d : domains) box.add(d.shape.boundingBox());
+  for (const pipeline::Region& d : regions) box.add(d.shape.boundingBox());
   if (box.empty()) box.add({0.0, 0.0});
   const double size = std::max(box.diagonal(), 1e-300), pad = 0.02 * size;
   std::ostringstream os;
@@ -67,7 +68,7 @@ std::string offsetsToSvg(const std::vector<MatDomain>& domains, double h, const 
   num(os, box.size().y + 2 * pad) << "\">\n<title>offset contours at h = ";
   num(os, h) << " of " << title << "</title>\n<g fill=\"none\" stroke-width=\"";
   num(os, 0.004 * size) << "\">\n";
-  for (const MatDomain& d : domains) {
+  for (const pipeline::Region& d : regions) {
     os << "<path stroke=\"#333\" d=\"";
     pathData(os, d.shape.outer);
     for (const Loop& hole : d.shape.holes) pathData(os, hole);
@@ -83,4 +84,4 @@ std::string offsetsToSvg(const std::vector<MatDomain>& domains, double h, const 
   return os.str();
 }
 
-}  // namespace matmesh::viewer
+}  // namespace matmesh::io
