@@ -67,9 +67,10 @@ Shape roundedRectangle(Vec2 lo, Vec2 hi, double r) {
 
 TEST_CASE("mesh: every shipped sample meshes into a valid conforming mesh") {
   for (const auto& entry : std::filesystem::directory_iterator(MATMESH_ASSETS)) {
-    const io::Loaded loaded = io::load(entry.path().string());
+    const pipeline::Result loaded = test::prepareFile(entry.path().string());
+    REQUIRE(loaded.ok());
     for (size_t k = 0; k < loaded.regions.size(); ++k) {
-      const Meshed m = meshAndCheck(loaded.regions[k], {}, entry.path().filename().string());
+      const Meshed m = meshAndCheck(loaded.regions[k].shape, {}, entry.path().filename().string());
       CHECK(m.mesh.triangles.size() > 20);
       // Spatial addressability: every triangle names a subdomain of the element it says it is in.
       for (size_t t = 0; t < m.mesh.triangles.size(); ++t) {

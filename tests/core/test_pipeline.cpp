@@ -202,9 +202,8 @@ TEST_CASE("pipeline: a free-form curve is approximated in `shape` and kept in `i
   CHECK(region.axis.error.empty());
 }
 
-// Needs the decomposition and the mesh (decompose.hpp, mesh.hpp).
-TEST_CASE("pipeline: the shipped samples mesh; the mesh checks hold; coarse reruns the mesh stage only") {
-  for (const char* name :
+TEST_CASE("pipeline: the shipped samples mesh, and the mesh checks hold") {
+  for (const std::string name :
        {"rectangle.json", "plate.json", "bracket.json", "cam.json", "washer-and-tab.svg"}) {
     INFO(name);
     const pipeline::Result r = pipeline::run({std::string(MATMESH_ASSETS) + "/" + name});
@@ -218,15 +217,24 @@ TEST_CASE("pipeline: the shipped samples mesh; the mesh checks hold; coarse reru
       const double diag = region.input.boundingBox().diagonal();
       CHECK(checkMesh(region.mesh, region.shape, 1e-6 * diag, 1e-2) == std::vector<std::string>{});
     }
-    pipeline::Params coarse = r.params;
-    coarse.output.coarse = true;
-    const pipeline::Result c = pipeline::rerun(r, coarse);
-    REQUIRE(c.ok());
-    CHECK(computedBy(c, Stage::Decompose) == 1);
-    CHECK(computedBy(c, Stage::Mesh) == 2);
-    for (const pipeline::Region& region : c.regions) {
-      CHECK(region.mesh.triangles.empty());
-      CHECK(region.coarse.cells.size() == region.decomposition.subdomains.size());
-    }
   }
+}
+
+TEST_CASE("pipeline: the coarse mesh reruns the mesh stage only, and the fine mesh comes back the same") {
+  const pipeline::Result fine = pipeline::run({kRectangle});
+  REQUIRE(fine.ok());
+  pipeline::Params p = fine.params;
+  p.output.coarse = true;
+  const pipeline::Result coarse = pipeline::rerun(fine, p);
+  REQUIRE_MESSAGE(coarse.ok(), coarse.error->message);
+  CHECK(computedBy(coarse, Stage::Decompose) == 1);
+  CHECK(computedBy(coarse, Stage::Mesh) == 2);
+  const pipeline::Region& region = coarse.regions[0];
+  CHECK(region.mesh.triangles.empty());
+  CHECK(region.coarse.cells.size() == region.decomposition.subdomains.size());
+  p.output.coarse = false;
+  const pipeline::Result back = pipeline::rerun(coarse, p);
+  CHECK(computedBy(back, Stage::Mesh) == 3);
+  CHECK(back.regions[0].mesh == fine.regions[0].mesh);  // deterministic
+  CHECK(back.regions[0].coarse.cells.empty());
 }

@@ -13,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <limits>
+#include <map>
 #include <regex>
 
 namespace matmesh::cli {
@@ -65,16 +66,19 @@ struct Figures {
   double min_angle = std::numeric_limits<double>::infinity(), max_angle = 0.0;
   double ratio_sum = 0.0, min_ratio = std::numeric_limits<double>::infinity();
   double mesh_area = 0.0, domain_area = 0.0;
-  int subdomains = 0, three_sided = 0, four_sided = 0;
+  int subdomains = 0;
+  std::map<int, int> by_sides;  // 3 and 4; any other count shows up as itself
   std::array<int, 5> branch_points{};  // by BranchPoint::Kind
   RuleCounts rules;
 
   void add(const pipeline::Region& region, bool coarse) {
     domain_area += region.input.area();
     for (const BranchPoint& p : region.axis.branch_points) ++branch_points[static_cast<size_t>(p.kind)];
+    by_sides.try_emplace(3, 0);
+    by_sides.try_emplace(4, 0);
     for (const Subdomain& s : region.decomposition.subdomains) {
       ++subdomains;
-      (s.sides == 3 ? three_sided : four_sided) += 1;
+      ++by_sides[s.sides];
     }
     const RuleCounts& c = region.decomposition.rules;
     rules.merged_short_branches += c.merged_short_branches;
@@ -101,6 +105,8 @@ struct Figures {
   json toJson(bool coarse) const {
     const bool measured = !coarse && triangles > 0;
     auto orNull = [&](double v) { return measured ? json(v) : json(nullptr); };
+    json sides = json::object();
+    for (const auto& [n, count] : by_sides) sides[std::to_string(n)] = count;
     json j{{"nodes", nodes},
            {"triangles", triangles},
            {"min_angle_deg", orNull(min_angle)},
@@ -109,7 +115,7 @@ struct Figures {
            {"min_radius_ratio", orNull(min_ratio)},
            {"mesh_area", coarse ? json(nullptr) : json(mesh_area)},
            {"domain_area", domain_area},
-           {"subdomains", {{"count", subdomains}, {"by_sides", {{"3", three_sided}, {"4", four_sided}}}}},
+           {"subdomains", {{"count", subdomains}, {"by_sides", sides}}},
            {"branch_points",
             {{"initial", branch_points[static_cast<size_t>(BranchPoint::Kind::Initial)]},
              {"intermediate", branch_points[static_cast<size_t>(BranchPoint::Kind::Intermediate)]},

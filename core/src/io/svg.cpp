@@ -196,7 +196,7 @@ class SvgReader {
     return true;
   }
 
-  // Warnings carry no file name: io::load prefixes it.
+  // Warnings carry no file name: the preparation stage (pipeline.hpp) prefixes it.
   void warn(const std::string& what, pugi::xml_node n) {
     out_.warnings.push_back(what + at(n.offset_debug()));
   }
