@@ -67,7 +67,7 @@ struct Figures {
   double ratio_sum = 0.0, min_ratio = std::numeric_limits<double>::infinity();
   double mesh_area = 0.0, domain_area = 0.0;
   int subdomains = 0;
-  std::map<int, int> by_sides;  // 3 and 4; any other count shows up as itself
+  std::map<int, int> by_sides;         // 3 and 4; any other count shows up as itself
   std::array<int, 5> branch_points{};  // by BranchPoint::Kind
   RuleCounts rules;
 
