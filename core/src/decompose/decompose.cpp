@@ -46,12 +46,22 @@ class Builder {
     d_.tolerance = axis.tolerance;
     bp_vertex_.assign(axis.branch_points.size(), -1);
     branch_edge_.assign(axis.branches.size(), -1);
+    // Branch points joined by a branch of length zero (a vertex of degree four or more that the axis
+    // gives as two of degree three) are one vertex: its feet and ribs would otherwise come twice.
+    same_.resize(axis.branch_points.size());
+    for (size_t i = 0; i < same_.size(); ++i) same_[i] = static_cast<int>(i);
+    for (const auto& b : axis.branches) {
+      if (b.start < 0 || b.end < 0) continue;
+      if (distance(axis.branch_points[b.start].position, axis.branch_points[b.end].position) <= snap())
+        same_[find(b.start)] = find(b.end);
+    }
   }
 
   Decomposition run() {
     for (const auto& b : axis_.branches) {
       if (b.start < 0 || b.end < 0) return fail("closed MA branch (concentric circles) is not decomposed");
     }
+    for (int b = 0; b < static_cast<int>(axis_.branches.size()); ++b) addRibBranch(b);
     for (int region = 0; region < static_cast<int>(axis_.regions.size()); ++region) {
       if (!addRegion(region)) return std::move(d_);
     }
@@ -63,9 +73,10 @@ class Builder {
   const MedialAxis& axis_;
   const DecomposeParams& params_;
   Decomposition d_;
-  std::vector<int> bp_vertex_;    // branch point -> vertex
+  std::vector<int> same_;         // union-find of coincident branch points
+  std::vector<int> bp_vertex_;    // branch point (its representative) -> vertex
   std::vector<int> branch_edge_;  // MA branch -> edge (when it is a far side)
-  std::map<std::pair<int, int>, int> feet_;  // (branch point, element) -> foot vertex
+  std::map<std::pair<int, int>, int> feet_;  // (vertex, element) -> foot vertex
   std::map<std::pair<int, int>, int> ribs_;  // (upper vertex, foot vertex) -> rib edge
 
   Decomposition fail(std::string why) {
@@ -75,7 +86,17 @@ class Builder {
     return e;
   }
 
+  // Lengths below this are zero: feet this near an element's end are that end, branch points this near
+  // each other one point.
+  double snap() const { return 1e3 * axis_.tolerance; }
+
+  int find(int bp) {
+    while (same_[bp] != bp) bp = same_[bp] = same_[same_[bp]];
+    return bp;
+  }
+
   int pointVertex(int bp) {
+    bp = find(bp);
     if (bp_vertex_[bp] < 0) {
       const BranchPoint& p = axis_.branch_points[bp];
       bp_vertex_[bp] = static_cast<int>(d_.vertices.size());
@@ -92,7 +113,8 @@ class Builder {
 
   // The foot of branch point `bp` (an end of half-edge `h`) on element `ei`, whose end points are the
   // branch points `first` (u = 0) and `last` (u = 1).
-  Foot foot(int ei, int bp, const HalfEdge& h, int first, int last) {
+  // With `make` false, a foot inside the element is not made: its vertex is -1.
+  Foot foot(int ei, int bp, const HalfEdge& h, int first, int last, bool make = true) {
     const MatElement& e = axis_.elements[ei];
     if (e.kind == MatElement::Kind::ReflexVertex) return {0.0, pointVertex(first)};
     const Vec2 p = axis_.branch_points[bp].position;
@@ -107,11 +129,12 @@ class Builder {
     }
     const double u = footParam(e, p, dir);
     const double len = elementLength(e, 0.0, 1.0);
-    const double snap = 1e3 * axis_.tolerance;
+    const double snap = this->snap();
     if (u * len <= snap) return {0.0, pointVertex(first)};
     if ((1.0 - u) * len <= snap) return {1.0, pointVertex(last)};
+    if (!make) return {u, -1};
     // A foot in the element's interior belongs to this element alone; a pole has one per side.
-    const auto key = std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : bp, ei);
+    const auto key = std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : pointVertex(bp), ei);
     auto [it, inserted] = feet_.try_emplace(key, -1);
     if (inserted) {
       it->second = static_cast<int>(d_.vertices.size());
@@ -134,6 +157,36 @@ class Builder {
       d_.edges.push_back(e);
     }
     return it->second;
+  }
+
+  // A branch from a boundary vertex V that is normal, at V, to one of its two elements is a rib of
+  // that element's region, and may be the far side of a subdomain of the other element's (a convex
+  // vertex so flat that its bisector is within the snap of the normal). It must be one edge for both,
+  // made here first as a rib (from its other end down to V) so that either region finds it.
+  void addRibBranch(int branch) {
+    const MaBranch& b = axis_.branches[branch];
+    for (const auto& [v, q] : {std::pair{b.start, b.end}, std::pair{b.end, b.start}}) {
+      if (axis_.branch_points[v].h != 0.0 || pointVertex(v) == pointVertex(q)) continue;
+      for (int ei : {b.element_a, b.element_b}) {
+        const HalfEdge& eh = axis_.half_edges[axis_.regions[ei].half_edge];
+        HalfEdge along;
+        along.index = branch;
+        if (foot(ei, q, along, eh.origin, eh.target, false).vertex != pointVertex(v)) continue;
+        DecompositionEdge e;
+        e.kind = DecompositionEdge::Kind::Branch;
+        e.v0 = pointVertex(q);
+        e.v1 = pointVertex(v);
+        e.element = ei;
+        e.branch = branch;
+        e.s0 = q == b.start ? b.t0 : b.t1;
+        e.s1 = q == b.start ? b.t1 : b.t0;
+        e.rib = true;
+        branch_edge_[branch] = static_cast<int>(d_.edges.size());
+        ribs_[{e.v0, e.v1}] = branch_edge_[branch];
+        d_.edges.push_back(e);
+        return;
+      }
+    }
   }
 
   int branchEdge(int branch) {
@@ -234,6 +287,7 @@ class Builder {
         pieces.push_back({b, previous_foot, top_b, top_b, {}, -1, 0});
       }
       previous_foot = a;
+      if (top_a == top_b) continue;  // a branch of length zero
       const bool degenerate = reflex ? (top_a == a.vertex || top_b == b.vertex)
                                      : (a.vertex == b.vertex || top_a == b.vertex || top_b == a.vertex);
       if (degenerate) continue;  // the branch is a rib (normal to the element at one of its ends)
