@@ -173,9 +173,9 @@ TEST_CASE("mat frame: the survey's shapes far from the origin are traced and agr
        {"engine_not_adjacent_offset_polygon.poly", "engine_not_adjacent_near_holes_offset1e4.poly",
         "engine_already_has_branch_near_holes_offset.poly", "timeout_hang_near_holes_row_offset1e6.poly"}) {
     INFO(name);
-    const io::Loaded loaded = io::load(std::string(MATMESH_TEST_DATA) + "/repros/" + name);
+    const pipeline::Result loaded = test::prepareFile(std::string(MATMESH_TEST_DATA) + "/repros/" + name);
     REQUIRE(loaded.regions.size() == 1);
-    const Shape& shape = loaded.regions[0];
+    const Shape& shape = loaded.regions[0].input;
     const Box box = shape.boundingBox();
     REQUIRE(norm(box.min) > 1e3 * box.diagonal());
     const MedialAxis m = computeMedialAxis(shape);

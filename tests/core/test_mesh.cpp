@@ -90,9 +90,10 @@ TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming mesh
     for (const auto& entry : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".svg" && ext != ".dxf") continue;
-      const io::Loaded loaded = io::load(entry.path().string());
+      const pipeline::Result loaded = test::prepareFile(entry.path().string());
+      REQUIRE(loaded.ok());
       for (size_t k = 0; k < loaded.regions.size(); ++k)
-        meshAndCheck(loaded.regions[k], {}, entry.path().filename().string() + " region " + std::to_string(k + 1));
+        meshAndCheck(loaded.regions[k].shape, {}, entry.path().filename().string() + " region " + std::to_string(k + 1));
     }
   }
 }
