@@ -67,9 +67,10 @@ Shape roundedRectangle(Vec2 lo, Vec2 hi, double r) {
 
 TEST_CASE("mesh: every shipped sample meshes into a valid conforming mesh") {
   for (const auto& entry : std::filesystem::directory_iterator(MATMESH_ASSETS)) {
-    const io::Loaded loaded = io::load(entry.path().string());
+    const pipeline::Result loaded = test::prepareFile(entry.path().string());
+    REQUIRE(loaded.ok());
     for (size_t k = 0; k < loaded.regions.size(); ++k) {
-      const Meshed m = meshAndCheck(loaded.regions[k], {}, entry.path().filename().string());
+      const Meshed m = meshAndCheck(loaded.regions[k].shape, {}, entry.path().filename().string());
       CHECK(m.mesh.triangles.size() > 20);
       // Spatial addressability: every triangle names its subdomain and an element under it (one of the
       // subdomain's boundary, its reflex vertex for a fan).
@@ -93,9 +94,10 @@ TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming mesh
     for (const auto& entry : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".svg" && ext != ".dxf") continue;
-      const io::Loaded loaded = io::load(entry.path().string());
+      const pipeline::Result loaded = test::prepareFile(entry.path().string());
+      REQUIRE(loaded.ok());
       for (size_t k = 0; k < loaded.regions.size(); ++k)
-        meshAndCheck(loaded.regions[k], {}, entry.path().filename().string() + " region " + std::to_string(k + 1));
+        meshAndCheck(loaded.regions[k].shape, {}, entry.path().filename().string() + " region " + std::to_string(k + 1));
     }
   }
 }
