@@ -67,17 +67,37 @@ Shape roundedRectangle(Vec2 lo, Vec2 hi, double r) {
 
 TEST_CASE("mesh: every shipped sample meshes into a valid conforming mesh") {
   for (const auto& entry : std::filesystem::directory_iterator(MATMESH_ASSETS)) {
-    const io::Loaded loaded = io::load(entry.path().string());
+    const pipeline::Result loaded = test::prepareFile(entry.path().string());
+    REQUIRE(loaded.ok());
     for (size_t k = 0; k < loaded.regions.size(); ++k) {
-      const Meshed m = meshAndCheck(loaded.regions[k], {}, entry.path().filename().string());
+      const Meshed m = meshAndCheck(loaded.regions[k].shape, {}, entry.path().filename().string());
       CHECK(m.mesh.triangles.size() > 20);
-      // Spatial addressability: every triangle names a subdomain of the element it says it is in.
+      // Spatial addressability: every triangle names its subdomain and an element under it (one of the
+      // subdomain's boundary, its reflex vertex for a fan).
       for (size_t t = 0; t < m.mesh.triangles.size(); ++t) {
         const int s = m.mesh.triangle_subdomain[t];
         REQUIRE(s >= 0);
         REQUIRE(s < static_cast<int>(m.decomposition.subdomains.size()));
-        CHECK(m.decomposition.subdomains[s].element == m.mesh.triangle_element[t]);
+        const Subdomain& sd = m.decomposition.subdomains[s];
+        bool under = sd.element == m.mesh.triangle_element[t];
+        for (int b : sd.boundary) under = under || m.decomposition.edges[b].element == m.mesh.triangle_element[t];
+        CHECK(under);
       }
+    }
+  }
+}
+
+TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming meshes") {
+  // splines_*.dxf once left a sliver hole: two branch points at one place (a branch of length zero)
+  // gave two feet and two ribs there.
+  for (const char* folder : {"svg", "dxf"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".svg" && ext != ".dxf") continue;
+      const pipeline::Result loaded = test::prepareFile(entry.path().string());
+      REQUIRE(loaded.ok());
+      for (size_t k = 0; k < loaded.regions.size(); ++k)
+        meshAndCheck(loaded.regions[k].shape, {}, entry.path().filename().string() + " region " + std::to_string(k + 1));
     }
   }
 }

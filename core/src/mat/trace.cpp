@@ -107,6 +107,9 @@ struct Tracer {
   HugeVector<Site> sites;
   double diag = 1.0, tol = 1e-9;  // tol: absolute, equality of distances and positions
   double mean_length = 0.0;       // of the elements: the first piece of a branch searched for its end
+  // The origin of the frame the elements are given in (see computeMedialAxis): positions in messages
+  // are those of the shape.
+  Vec2 frame{0.0};
   BoxGrid index;
   // A point of each hole (loop h > 0: hole_point[h]) and the range of each loop's elements, for holes
   // that could lie wholly inside the region a branch sweeps (see trace).
@@ -159,6 +162,9 @@ struct Tracer {
   // vertex_node[e]: the boundary node at the end of element e (a reflex vertex element's own), -1
   // where there is none (a loop of one element); handed to the diagram.
   HugeVector<int> vertex_node;
+  // Nodes of more than kWideNode elements: (element, slot) pairs, ascending (see slotAt).
+  static constexpr size_t kWideNode = 16;
+  std::unordered_map<int, std::vector<std::pair<int, int>>> wide_slots;
   // The boundary node at w, an end point of element e.
   int vertexAt(int e, Vec2 w) const {
     if (w == el[e].end) return vertex_node[e];
@@ -175,8 +181,9 @@ struct Tracer {
   std::vector<Job> jobs;
   std::string error;
 
-  Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance)
-      : el(elements), diag(diagonal), tol(tolerance), index(bounds(elements), elements.size(), 8 * tolerance),
+  Tracer(const std::vector<MatElement>& elements, double diagonal, double tolerance, Vec2 frame_origin)
+      : el(elements), diag(diagonal), tol(tolerance), frame(frame_origin),
+        index(bounds(elements), elements.size(), 8 * tolerance),
         hole_points(Box{{0, 0}, {1, 1}}, 1), tested(elements.size(), -1), walked(elements.size(), -1),
         cell(std::max(8 * near(), 1e-300)), first_link(elements.size(), -1), link_count(elements.size(), 0),
         vertex_node(elements.size(), -1) {
@@ -289,7 +296,35 @@ struct Tracer {
     attached.add(n.elements.size());
     folded_into.push_back(-1);
     nodes.push_back(std::move(n));
+    indexSlots(id);
     return id;
+  }
+
+  // Node id's slot from element a to element b (see slotOf). A node of many elements (a regular
+  // polygon's centre has one per side, and every branch arriving there looks its slot up) has its
+  // elements' positions sorted in `wide_slots`, found in O(log k) instead of O(k).
+  int slotAt(int id, int a, int b) const {
+    const NodeElements& order = nodes[id].elements;
+    if (order.size() <= kWideNode) return slotOf(order, a, b);
+    const auto& positions = wide_slots.at(id);
+    const int k = static_cast<int>(order.size());
+    for (auto it = std::lower_bound(positions.begin(), positions.end(), std::pair{a, -1});
+         it != positions.end() && it->first == a; ++it) {
+      if (order[(it->second + 1) % k] == b) return it->second;
+    }
+    return -1;
+  }
+  // Keeps wide_slots for node id, whose elements are new.
+  void indexSlots(int id) {
+    const NodeElements& order = nodes[id].elements;
+    if (order.size() <= kWideNode) {
+      wide_slots.erase(id);
+      return;
+    }
+    auto& positions = wide_slots[id];
+    positions.clear();
+    for (int s = 0; s < static_cast<int>(order.size()); ++s) positions.push_back({order[s], s});
+    std::sort(positions.begin(), positions.end());
   }
 
   static int slotOf(const NodeElements& order, int a, int b) {
@@ -372,6 +407,7 @@ struct Tracer {
       now[found] = 1;
     }
     n.elements = order;
+    indexSlots(id);
     attached.assign(id, now);
     for (size_t s = 0; s < order.size(); ++s) {
       if (!now[s]) jobs.push_back({id, order[s], order[(s + 1) % order.size()]});
@@ -400,7 +436,7 @@ struct Tracer {
     const int k = static_cast<int>(order.size());
     for (int s = 0; s < k; ++s) {
       if (!attached.get(from, s)) continue;
-      const int slot = slotOf(nodes[to].elements, order[s], order[(s + 1) % k]);
+      const int slot = slotAt(to, order[s], order[(s + 1) % k]);
       if (slot < 0 || attached.get(to, slot)) return false;
       attached.set(to, slot);
     }
@@ -643,14 +679,33 @@ struct Tracer {
     return {least, largest};
   }
 
+  // Whether the piece of bisector b ending at tb ends where the branch's end has been found, at a known
+  // interior node with the branch's elements `right` and `left` adjacent as it arrives: that node's
+  // disc was searched when the node was made and holds no element nearer than its radius, so nothing
+  // reaches through it into the piece's discs, and its own elements, on its rim, end the branch there
+  // (a branch between two of them arriving from elsewhere would not have them adjacent). Its disc is
+  // not searched again: at a regular polygon's centre it holds every side, and each of the n branches
+  // arriving there solved all n (0.66 / 2.40 / 9.85 s for n = 1,000 / 2,000 / 4,000; 0.08 / 0.13 / 0.17
+  // s without).
+  bool knownEnd(const mat::Bisector& b, double tb, int right, int left, int from, double t_end) const {
+    const Vec2 pe = b.curve.at(tb);
+    if (distance(b.curve.at(t_end), pe) > near()) return false;
+    const int id = findNode(pe, from);
+    if (id < 0 || nodes[id].boundary || std::abs(nodes[id].r - b.r(b.curve, tb)) > near()) return false;
+    return slotAt(id, left, right) >= 0;
+  }
+
   // Solves the elements that may end the branch on bisector b from ta to tb (see trace): those reaching
   // into the disc at tb, the elements following them along their loops while near the piece, and every
   // element of each hole (other than the loops of `right` and `left`, which never lie between them)
   // with its point and its extreme points all near the piece (it lies wholly in the piece's region).
   // Near: within the capsule of the largest radius about a straight piece, or the disc about a curved
   // piece's midpoint wide enough to hold all its discs.
-  template <class Solve, class End> void searchPiece(const mat::Bisector& b, double ta, double tb, int dir, int right,
-                                                     int left, Solve& solveOnce, End& endFound) {
+  // `from` is the branch's start node; endFound gives the parameter of the end found so far (tb where
+  // there is none: `found` says whether there is).
+  template <class Solve, class End, class Found>
+  void searchPiece(const mat::Bisector& b, double ta, double tb, int dir, int right, int left, int from,
+                   Solve& solveOnce, End& endFound, Found& found) {
     const bool straight = b.curve.kind == MaCurve::Kind::Line;
     // The disc at the end: its elements are solved, and the loops through it walked from them below.
     // Where an end turns up within the piece, the piece is cut there and its (smaller) end disc
@@ -662,6 +717,10 @@ struct Tracer {
       inward.clear();
       pending.clear();
       const Vec2 pe = b.curve.at(tb);
+      if (found() && knownEnd(b, tb, right, left, from, endFound())) {
+        inward_radius = -1.0;  // (aroundPoint: no disc searched)
+        break;
+      }
       const double radius = std::max(b.r(b.curve, tb), 0.0) + near();
       inward_centre = pe;
       inward_radius = radius;
@@ -901,6 +960,9 @@ struct Tracer {
   bool equidistantFrom(int e, Vec2 x, double r, double slack) const {
     return std::abs(distanceTo(el[e], x) - r) <= slack;
   }
+
+  // The most pieces a branch is traced in (see trace) before it is an error.
+  static constexpr int kMaxPieces = 1 << 12;
 
   // Traces the branch of node `from`'s pair at `slot` (its elements `right` and `left`) to its end
   // node; on failure sets `error`.
@@ -1149,10 +1211,15 @@ struct Tracer {
     int pieces = 0;
     // No piece at all for a down_normal.
     for (double done = down_normal ? best : 0.0; done < best && done < s_max; ++pieces) {
-      // Pieces are at least min_length / 2 long where the curve is finite, or end where a foot leaves:
+      // Pieces grow by half from at least min_length / 2 where the curve is finite, or end where a foot
+      // leaves: a branch across the whole shape takes a few dozen (22 at most over the medial axis,
+      // offset and command-line tests), and
       // only a numerical fault could make them shrink without end.
-      if (pieces > (1 << 22)) return fail("branch of elements " + std::to_string(right) + " and " +
-                                          std::to_string(left) + " does not advance", x0);
+      if (pieces > kMaxPieces) {
+        return fail("branch of elements " + std::to_string(right) + " and " + std::to_string(left) +
+                        " does not advance (more than " + std::to_string(kMaxPieces) + " pieces traced)",
+                    x0);
+      }
       const double ta = t0 + dir * done;
       const double r_at = bis.r(bis.curve, ta);
       // No empty disc about a point of the shape is wider than its diagonal, and r < 0 is off the
@@ -1208,7 +1275,8 @@ struct Tracer {
       }
       const double tb = ta + dir * ds;
       auto endFound = [&] { return std::isfinite(best) ? t0 + dir * best : tb; };
-      if (!empty) searchPiece(bis, ta, tb, dir, right, left, solveOnce, endFound);
+      auto found = [&] { return std::isfinite(best); };
+      if (!empty) searchPiece(bis, ta, tb, dir, right, left, from, solveOnce, endFound, found);
       done += ds;
       if (leaves && done < best) {
         // Where a foot reaches the end of its element, the element continuing from there is as near:
@@ -1258,7 +1326,7 @@ struct Tracer {
       to = addNode(std::move(m));
       const auto& order = nodes[to].elements;
       for (size_t s = 0; s < order.size(); ++s) jobs.push_back({to, order[s], order[(s + 1) % order.size()]});
-    } else if (!nodes[to].boundary && slotOf(nodes[to].elements, left, right) < 0) {
+    } else if (!nodes[to].boundary && slotAt(to, left, right) < 0) {
       // The arriving pair is not adjacent at the node found: the elements at the two computed
       // positions of the vertex differ by what the tolerance admits; the vertex has all of them.
       if (around.empty()) around = aroundPoint(bx, br, left, right, bg);
@@ -1267,7 +1335,7 @@ struct Tracer {
     double t_to = bis.curve.param(nodes[to].x);
     // Arriving, the edge is the one from `left` to `right` counter-clockwise around the end node.
     Node& m = nodes[to];
-    const int found = slotOf(m.elements, left, right);
+    const int found = slotAt(to, left, right);
     if (found < 0 && oneVertex(from, to)) {
       if (!fold(from, to)) return fail("branch points of elements that do not fit together", bx);
       return;
@@ -1302,7 +1370,7 @@ struct Tracer {
   void fail(const std::string& what, Vec2 at) {
     if (!error.empty()) return;
     std::ostringstream os;
-    os << what << ", near (" << at.x << ", " << at.y << ")";
+    os << what << ", near (" << at.x + frame.x << ", " << at.y + frame.y << ")";
     error = os.str();
   }
 
@@ -1375,25 +1443,43 @@ struct Tracer {
     return true;
   }
 
+  // A diagram of n elements has about 3n branches, each traced once but where a branch point gains
+  // elements (2.5 traces per element at most over the medial axis tests); a tracing that keeps finding
+  // new branch points, each starting branches of its own, never ends (the survey's triangle with
+  // three square holes 10^6 from the origin had 59,000 nodes for its 25 elements after 9 s). Beyond
+  // this many traces it is an error naming the branch it was at.
+  static constexpr long long kTracesPerElement = 16, kTracesLeeway = 1024;
+
   void run() {
     startNodes();
+    const long long most = kTracesPerElement * static_cast<long long>(el.size()) + kTracesLeeway;
+    long long traced = 0;
     Job j;
     while (error.empty() && nextJob(j)) {
       if (folded_into[j.node] >= 0) continue;
-      const int slot = slotOf(nodes[j.node].elements, j.right, j.left);
-      if (slot >= 0 && !attached.get(j.node, slot)) trace(j.node, slot);
+      const int slot = slotAt(j.node, j.right, j.left);
+      if (slot < 0 || attached.get(j.node, slot)) continue;
+      if (++traced > most) {
+        std::ostringstream os;
+        os << "the medial axis does not close: more than " << most << " branches traced for " << el.size()
+           << " elements, the last of elements " << j.right << " and " << j.left;
+        return fail(os.str(), nodes[j.node].x);
+      }
+      trace(j.node, slot);
     }
   }
 };
 
-// The medial axis traced at absolute tolerance tol, checked by its invariants. The axis takes the
+// The medial axis traced at absolute tolerance tol, checked by its invariants, all in the frame whose
+// origin is `frame` (the elements are given in it; messages name positions of the shape). The axis takes the
 // elements; where it fails, they are given back (not copied for each tolerance: they are a tenth of
 // the memory touched, and fresh memory costs more than the copying).
-MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol, const MatParams& params) {
+MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol, const MatParams& params,
+                     Vec2 frame) {
   mat::Diagram d;
   {
     // The tracer's index and bookkeeping are freed before the MedialAxis is built (peak memory).
-    Tracer tracer(elements, diag, tol);
+    Tracer tracer(elements, diag, tol, frame);
     tracer.run();
     tracer.compact();
     if (!tracer.error.empty()) {
@@ -1406,7 +1492,7 @@ MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol,
     d.sides = std::move(tracer.sides);
     d.vertex_node = std::move(tracer.vertex_node);
   }
-  MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params);
+  MedialAxis axis = mat::assemble(std::move(elements), std::move(d), tol, params, frame);
   // The invariants cost a few percent of the computation; a wrong axis must never leave silently.
   if (axis.error.empty()) {
     const std::vector<std::string> problems = checkMedialAxis(axis);
@@ -1421,6 +1507,30 @@ MedialAxis traceAxis(std::vector<MatElement>& elements, double diag, double tol,
     elements = std::move(axis.elements);
     axis.elements.clear();
   }
+  return axis;
+}
+
+// The origin of the frame the axis is computed in (see computeMedialAxis).
+Vec2 frameOrigin(const Box& box) {
+  const double diag = box.diagonal();
+  if (!(diag > 0) || !isFinite(box.min) || !isFinite(box.max)) return Vec2{0.0};
+  const double unit = std::exp2(std::ceil(std::log2(diag)));
+  const Vec2 centre = 0.5 * (box.min + box.max);
+  return {unit * std::round(centre.x / unit), unit * std::round(centre.y / unit)};
+}
+
+// The axis computed in the frame at `frame`, moved back to the shape: every position (elements,
+// branch points, the curves' foci and origins) by the frame's origin. Curve parameters, radius
+// functions and everything else are the same in both.
+MedialAxis toShapeFrame(MedialAxis axis, Vec2 frame) {
+  if (frame == Vec2{0.0}) return axis;
+  for (MatElement& e : axis.elements) {
+    e.start += frame;
+    e.end += frame;
+    e.center += frame;
+  }
+  for (BranchPoint& p : axis.branch_points) p.position += frame;
+  for (MaBranch& b : axis.branches) b.curve.origin += frame;
   return axis;
 }
 
@@ -1447,6 +1557,19 @@ MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params) {
     }
   }
   std::vector<MatElement> elements = matElements(shape);
+  // The axis is computed relative to the shape: a shape far from the origin (a CAD part in world
+  // coordinates) would otherwise lose to cancellation every digit of the coordinates' magnitude beyond
+  // its size, which decides which positions are one branch point (four of the survey's shapes 10^3 to
+  // 10^6 times their size from the origin failed, one still running after 20 s). The frame's origin is
+  // the bounding-box centre rounded to a multiple of the power of two at least the diagonal: the elements'
+  // coordinates less it are then exact (Sterbenz) and come back exactly, a translation of the shape by
+  // such a multiple gives the same axis moved, and a shape about the origin keeps the frame it had.
+  const Vec2 frame = frameOrigin(shape.boundingBox());
+  for (MatElement& e : elements) {
+    e.start -= frame;
+    e.end -= frame;
+    e.center -= frame;
+  }
   const double tol = std::max(params.merge_tolerance, 1e-14) * (diag > 0 ? diag : 1.0);
   // Which positions are one branch point and which elements are at it are tolerance decisions; where
   // nearly co-circular elements make them inconsistent at one tolerance (a circle drawn as dozens of
@@ -1454,8 +1577,8 @@ MedialAxis computeMedialAxis(const Shape& shape, const MatParams& params) {
   // the tolerance it was traced at; the error reported is that of the first.
   MedialAxis first;
   for (const double factor : {1.0, 8.0, 1.0 / 8, 64.0, 1.0 / 64, 512.0, 4096.0}) {
-    MedialAxis axis = traceAxis(elements, diag, tol * factor, params);
-    if (axis.error.empty()) return axis;
+    MedialAxis axis = traceAxis(elements, diag, tol * factor, params, frame);
+    if (axis.error.empty()) return toShapeFrame(std::move(axis), frame);
     if (factor == 1.0) first = std::move(axis);
   }
   return first;
