@@ -126,8 +126,9 @@ class Runner:
         self.ours_mode = args.ours
         if self.ours_mode == "auto":
             # `matmesh --help` lists the subcommands, one per line: is `mesh` among them?
-            probe = subprocess.run([os.path.join(build, "matmesh"), "--help"], capture_output=True, text=True)
-            has_mesh = any(l.split()[:1] == ["mesh"] for l in probe.stdout.splitlines() if l.startswith("  "))
+            tool = os.path.join(build, "matmesh")
+            probe = subprocess.run([tool, "--help"], capture_output=True, text=True) if os.path.exists(tool) else None
+            has_mesh = probe is not None and any(l.split()[:1] == ["mesh"] for l in probe.stdout.splitlines() if l.startswith("  "))
             self.ours_mode = "cli" if has_mesh else "inprocess"
 
     def command(self, mesher, path, h, tag):
@@ -419,7 +420,12 @@ def main():
     if not args.no_build:
         subprocess.run(["cmake", "-S", ROOT, "-B", build, "-DMATMESH_BENCH=ON", "-DMATMESH_VIEWER=OFF",
                         "-DMATMESH_TESTS=OFF", "-DCMAKE_BUILD_TYPE=Release"], check=True, stdout=subprocess.DEVNULL)
-        subprocess.run(["cmake", "--build", build, "-j2", "--target"] + TARGETS, check=True)
+        subprocess.run(["cmake", "--build", build, "-j2", "--target"] + TARGETS[1:], check=True)
+        # The command line is built apart: where it does not build, ours runs in-process (--ours auto).
+        if subprocess.run(["cmake", "--build", build, "-j2", "--target", TARGETS[0]]).returncode != 0:
+            sys.stderr.write("matmesh (the command line) did not build: ours runs in-process\n")
+            if os.path.exists(os.path.join(build, "matmesh")):
+                os.remove(os.path.join(build, "matmesh"))
     work = os.path.abspath(args.work or os.path.join(build, "mesh-bench"))
     os.makedirs(work, exist_ok=True)
     runner = Runner(args, build, work)
@@ -432,7 +438,7 @@ def main():
             "load_start": os.getloadavg()[0], "cgal": package_version("libcgal-dev"),
             "gmsh": package_version("libgmsh-dev"),
             "ours": "`matmesh mesh` (the command line)" if runner.ours_mode == "cli" else
-                    "in-process through the library (matmesh-bench-ours-mesh: the CLI has no `mesh` yet)",
+                    "in-process through pipeline::run (matmesh-bench-ours-mesh), the command line not having `mesh`",
             "options": {k: v for k, v in vars(args).items()}}
 
     wanted = set(n for n in args.inputs.split(",") if n)
