@@ -202,7 +202,7 @@ def measure(runner, case, path, skip):
                 c["status"], c["message"] = r["status"], r.get("message", "")
                 continue
             if rnd == 0 and r["wall_s"] >= args.small_seconds:
-                c["wanted"] = args.runs
+                c["wanted"] = args.runs_long if r["wall_s"] >= args.long_seconds else args.runs
     return cells
 
 
@@ -277,16 +277,18 @@ def markdown(meta, results, shapes):
     w("Every figure is of a whole process (fork to exit): **s** the median wall time, **tri/s** triangles over "
       "it, **µs/tri** its inverse, **MB** the median peak resident set (ru_maxrss), **B/tri** that over the "
       "triangles. Quality by matmesh::meshQuality for every mesher: smallest and largest angle, mean and "
-      "least radius ratio 2·r_in/r_circ. Medians of 5 runs where the first took under %.0f s, else 3; the "
-      "meshers alternate within each round.\n" % meta["options"]["small_seconds"])
+      "least radius ratio 2·r_in/r_circ. Medians of %d runs where the first took under %.0f s, of %d where "
+      "it took under %.0f s, else of %d (the runs column); the meshers alternate within each round.\n" % (
+          meta["options"]["runs_small"], meta["options"]["small_seconds"], meta["options"]["runs"],
+          meta["options"]["long_seconds"], meta["options"]["runs_long"]))
     w("Inputs:\n")
     for name, s in shapes.items():
         w("- `%s`: %s (%s n=%d seed %d): %d vertices, %d holes, area %.4g, side %.4g" % (
             name, SHAPES[name][2], s["family"], s["n"], s["seed"], s["vertices"], s["holes"], s["area"],
             max(s["bbox"][2] - s["bbox"][0], s["bbox"][3] - s["bbox"][1])))
     w("")
-    header = ("| input | H | mesher | triangles | s | meshing s | tri/s | µs/tri | MB | B/tri | min ° | max ° "
-              "| mean RR | min RR |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+    header = ("| input | H | mesher | runs | triangles | s | meshing s | tri/s | µs/tri | MB | B/tri | min ° | max ° "
+              "| mean RR | min RR |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
               "| ---: | ---: | ---: |")
     for kind, title in (("a", "## (a) Many triangles per boundary element (--max-size H, the same for all)"),
                         ("b", "## (b) Boundary-dominated, no size input")):
@@ -302,10 +304,10 @@ def markdown(meta, results, shapes):
             for m in r["meshers"]:
                 s = r["summary"].get(m)
                 if s is None:
-                    w("| %s | %s | %s | %s |||||||||||" % (r["input"], hl, m, cell_status(r["cells"][m])))
+                    w("| %s | %s | %s | | %s ||||||||||" % (r["input"], hl, m, cell_status(r["cells"][m])))
                     continue
-                w("| %s | %s | %s | %s | %s | %s | %s | %.2f | %.0f | %.0f | %.1f | %.1f | %.3f | %.3f |" % (
-                    r["input"], hl, m, fmt_n(s["triangles"]), fmt_s(s["wall_s"]), fmt_s(s["meshing_s"]),
+                w("| %s | %s | %s | %d | %s | %s | %s | %s | %.2f | %.0f | %.0f | %.1f | %.1f | %.3f | %.3f |" % (
+                    r["input"], hl, m, s["runs"], fmt_n(s["triangles"]), fmt_s(s["wall_s"]), fmt_s(s["meshing_s"]),
                     fmt_rate(s["triangles_per_s"]), s["us_per_triangle"], s["peak_mb"], s["bytes_per_triangle"],
                     s["min_angle_deg"], s["max_angle_deg"], s["mean_radius_ratio"], s["min_radius_ratio"]))
         w("")
@@ -349,9 +351,10 @@ def markdown(meta, results, shapes):
     stage_rows = [r for r in results if r["summary"].get("ours")]
     if stage_rows:
         w("## Where our time goes\n")
-        w("Median seconds per stage of ours (%s): read = io::load (read, tidy, validate, normalise), prepare = "
-          "curve approximation, mat = computeMedialAxis, decompose, mesh = meshDecomposition (strips, smoothing), "
-          "write = the .msh; *other* is the process's wall time less the stages (start, exit, the stats).\n" %
+        w("Median seconds per stage of ours (%s), as the pipeline times them: read = the file read, prepare = "
+          "tidy, validate, normalise, approximate curves, mat = computeMedialAxis, decompose, mesh = "
+          "meshDecomposition (strips, smoothing, refinement), write = the .msh; *other* is the process's wall "
+          "time less the stages (start, exit, the figures).\n" %
           meta["ours"])
         keys = ["read", "prepare", "mat", "decompose", "mesh", "write"]
         w("| input | H | wall s | " + " | ".join(keys) + " | other | mat share |\n| --- | --- | ---: | "
@@ -403,6 +406,8 @@ def main():
     ap.add_argument("--runs", type=int, default=3, help="runs where the first takes --small-seconds or more")
     ap.add_argument("--runs-small", type=int, default=5)
     ap.add_argument("--small-seconds", type=float, default=5.0)
+    ap.add_argument("--runs-long", type=int, default=3, help="runs where the first takes --long-seconds or more")
+    ap.add_argument("--long-seconds", type=float, default=120.0)
     ap.add_argument("--timeout", type=float, default=600, help="seconds per run (ours, CGAL)")
     ap.add_argument("--gmsh-timeout", type=float, default=300, help="seconds per Gmsh run")
     ap.add_argument("--seed", type=int, default=1)
@@ -410,7 +415,17 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results"))
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--keep-meshes", action="store_true")
+    ap.add_argument("--from-json", default="", help="only write the tables again from a mesh.json")
     args = ap.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            doc = json.load(f)
+        md = markdown(doc["meta"], doc["results"], doc["inputs"])
+        print(md)
+        if not args.no_write:
+            with open(os.path.join(args.out, "mesh.md"), "w") as f:
+                f.write(md)
+        return
     args.meshers = [m for m in args.meshers.split(",") if m]
     for m in args.meshers:
         if m not in MESHERS:
