@@ -128,7 +128,8 @@ TEST_CASE("pipeline: every parameter belongs to one stage") {
   CHECK(changed([](pipeline::Params& p) { p.decompose.max_aspect = 4; }) == Stage::Decompose);
   CHECK(changed([](pipeline::Params& p) { p.mesh.size = 0.25; }) == Stage::Mesh);
   CHECK(changed([](pipeline::Params& p) { p.mesh.refine.push_back({}); }) == Stage::Mesh);
-  CHECK(changed([](pipeline::Params& p) { p.output.coarse = true; }) == Stage::Mesh);
+  // The coarse mesh is made from a decomposition without the processing rules.
+  CHECK(changed([](pipeline::Params& p) { p.output.coarse = true; }) == Stage::Decompose);
   CHECK_FALSE(changed([](pipeline::Params& p) { p.until = Stage::Prepare; }).has_value());
 }
 
@@ -220,14 +221,15 @@ TEST_CASE("pipeline: the shipped samples mesh, and the mesh checks hold") {
   }
 }
 
-TEST_CASE("pipeline: the coarse mesh reruns the mesh stage only, and the fine mesh comes back the same") {
+TEST_CASE("pipeline: the coarse mesh reruns from the decomposition, and the fine mesh comes back the same") {
   const pipeline::Result fine = pipeline::run({kRectangle});
   REQUIRE(fine.ok());
   pipeline::Params p = fine.params;
   p.output.coarse = true;
   const pipeline::Result coarse = pipeline::rerun(fine, p);
   REQUIRE_MESSAGE(coarse.ok(), coarse.error->message);
-  CHECK(computedBy(coarse, Stage::Decompose) == 1);
+  CHECK(computedBy(coarse, Stage::Mat) == 1);
+  CHECK(computedBy(coarse, Stage::Decompose) == 2);
   CHECK(computedBy(coarse, Stage::Mesh) == 2);
   const pipeline::Region& region = coarse.regions[0];
   CHECK(region.mesh.triangles.empty());

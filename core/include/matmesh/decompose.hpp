@@ -38,6 +38,7 @@ struct DecomposeParams {
   /// may not be merged alike, which the fine mesh handles (its nodes are shared edge by edge) but a
   /// coarse mesh of one second-order cell per subdomain cannot: the coarse mesh is made without them.
   bool merge_narrow = true;
+  bool operator==(const DecomposeParams&) const = default;
 };
 
 /// A vertex of the decomposition: a branch point of the axis, or the foot of one on a boundary element.

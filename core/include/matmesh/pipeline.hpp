@@ -41,7 +41,9 @@ struct PrepareParams {
 
 /// What the mesh stage makes.
 struct OutputParams {
-  bool coarse = false;  // the subdomains as second-order cells (coarseMesh) instead of the fine mesh
+  // The subdomains as second-order cells (coarseMesh) instead of the fine mesh; they are then made
+  // without the processing rules (DecomposeParams::merge_narrow), so a change re-runs from Decompose.
+  bool coarse = false;
   bool operator==(const OutputParams&) const = default;
 };
 
@@ -51,7 +53,7 @@ struct Params {
   MatParams mat;
   DecomposeParams decompose;
   MeshParams mesh;
-  OutputParams output;  // belongs to the mesh stage
+  OutputParams output;  // belongs to the mesh stage (and, for `coarse`, to the decomposition)
   /// The last stage to run (`matmesh mat` and the viewer's axis stages stop at Mat).
   Stage until = Stage::Mesh;
 };

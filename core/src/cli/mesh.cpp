@@ -82,10 +82,9 @@ struct Figures {
     }
     const RuleCounts& c = region.decomposition.rules;
     rules.merged_short_branches += c.merged_short_branches;
-    rules.eliminated_short_branches += c.eliminated_short_branches;
-    rules.moved_apexes += c.moved_apexes;
-    rules.removed_reflex_regions += c.removed_reflex_regions;
     rules.merged_narrow_triangles += c.merged_narrow_triangles;
+    rules.joined_short_elements += c.joined_short_elements;
+    rules.removed_reflex_regions += c.removed_reflex_regions;
     if (coarse) {
       nodes += region.coarse.nodes.size();
       for (const auto& cell : region.coarse.cells) (cell.size() == 6 ? triangles : quadrilaterals) += 1;
@@ -124,10 +123,9 @@ struct Figures {
              {"boundary_vertex", branch_points[static_cast<size_t>(BranchPoint::Kind::BoundaryVertex)]}}},
            {"rules",
             {{"merged_short_branches", rules.merged_short_branches},
-             {"eliminated_short_branches", rules.eliminated_short_branches},
-             {"moved_apexes", rules.moved_apexes},
-             {"removed_reflex_regions", rules.removed_reflex_regions},
-             {"merged_narrow_triangles", rules.merged_narrow_triangles}}}};
+             {"merged_narrow_triangles", rules.merged_narrow_triangles},
+             {"joined_short_elements", rules.joined_short_elements},
+             {"removed_reflex_regions", rules.removed_reflex_regions}}}};
     if (coarse) j["quadrilaterals"] = quadrilaterals;
     return j;
   }

@@ -56,7 +56,11 @@ bool medialAxes(Result& r) {
 
 bool decomposeRegions(Result& r) {
   return eachRegion(r, Stage::Decompose, "decomposition", &StageSeconds::decompose, [&](Region& region) {
-    region.decomposition = decompose(region.axis, r.params.decompose);
+    // A coarse mesh has one second-order cell per subdomain: its decomposition keeps every piece as the
+    // axis gives it (the processing rules merge pieces on one side of a branch only).
+    DecomposeParams params = r.params.decompose;
+    if (r.params.output.coarse) params.merge_narrow = false;
+    region.decomposition = decompose(region.axis, params);
     return region.decomposition.error;
   });
 }
@@ -78,10 +82,6 @@ bool meshRegions(Result& r) {
 namespace {
 
 // DecomposeParams is the decomposition's contract (decompose.hpp) and has no operator== of its own.
-bool sameDecompose(const DecomposeParams& a, const DecomposeParams& b) {
-  return a.short_branch == b.short_branch && a.max_aspect == b.max_aspect;
-}
-
 // Drops the results of stage s and every later one (and an error, which belongs to the first stage not
 // complete, hence to one of them).
 void dropFrom(Result& r, int s) {
@@ -140,7 +140,7 @@ void runFrom(Result& r, int from) {
 std::optional<Stage> firstChangedStage(const Params& a, const Params& b) {
   if (!(a.prepare == b.prepare)) return Stage::Prepare;
   if (!(a.mat == b.mat)) return Stage::Mat;
-  if (!sameDecompose(a.decompose, b.decompose)) return Stage::Decompose;
+  if (!(a.decompose == b.decompose) || a.output.coarse != b.output.coarse) return Stage::Decompose;
   if (!(a.mesh == b.mesh) || !(a.output == b.output)) return Stage::Mesh;
   return std::nullopt;
 }
