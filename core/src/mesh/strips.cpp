@@ -269,6 +269,7 @@ class StripMesher {
     double s;
     int bottom, top, top_index;
     double hb, ht;
+    bool joint = false;  // its bottom is a joint of the chain: a boundary node whatever its neighbours
   };
 
   // The interior columns of a subdomain with a boundary, from the a side to the b side: one up to each
@@ -379,13 +380,17 @@ class StripMesher {
     for (size_t j = 1; j < c.edges.size(); ++j) {
       const int joint = vertexNode(d_.edges[c.edges[j]].v0);
       bool present = false;
-      for (const auto& col : sorted) present = present || col.bottom == joint;
+      for (auto& col : sorted) {
+        if (col.bottom != joint) continue;
+        col.joint = present = true;  // a kept rib at the joint: its bottom stays
+      }
       if (present) continue;
       const double s = c.start[j];
       size_t at = 0;
       while (at < sorted.size() && sorted[at].s <= s) ++at;
       const int top_index = at > 0 ? sorted[at - 1].top_index : 0;
-      sorted.insert(sorted.begin() + static_cast<long>(at), {s, joint, tops[top_index], top_index, 0.0, top_spacing[top_index]});
+      sorted.insert(sorted.begin() + static_cast<long>(at),
+                    {s, joint, tops[top_index], top_index, 0.0, top_spacing[top_index], true});
     }
     // Bottoms: made where the feet do not crowd; fans where the boundary is long.
     std::vector<ColumnEnds> cols;
@@ -411,10 +416,29 @@ class StripMesher {
       fan(last_s, col.s, last_top_index, col.top_index, cols.empty() && sd.rib_a < 0 && last_top_index == 0,
           end && sd.rib_b < 0);
       if (end) break;
-      if (col.bottom < 0) {
-        const bool crowded = last_bottom >= 0 && col.s - last_s < 0.5 * chainSpacing(c, col.s);
-        col.bottom = crowded ? last_bottom : addFoot(chainPoint(c, col.s));
-        if (crowded) col.s = last_s;
+      // A foot (projected, or a rib's that a rule removed) nearer than half the spacing to the bottom
+      // before it, or to the next joint or end, shares that bottom: a fan instead of a sliver.
+      if (!col.joint) {
+        const double h = 0.5 * chainSpacing(c, col.s);
+        double next_s = c.total();
+        int next_bottom = sd.rib_b >= 0 ? vertexNode(d_.edges[c.edges.back()].v1) : -1;
+        int next_top = tops[n];
+        if (k + 1 < sorted.size()) {  // only the column just before a joint may take its bottom
+          next_s = sorted[k + 1].s;
+          next_bottom = sorted[k + 1].joint ? sorted[k + 1].bottom : -1;
+          next_top = sorted[k + 1].top;
+        }
+        // (Never both ends of a neighbour's: the strip between would be empty.)
+        if (next_top == col.top) next_bottom = -1;
+        if (last_bottom >= 0 && col.s - last_s < h && tops[last_top_index] != col.top) {
+          col.bottom = last_bottom;
+          col.s = last_s;
+        } else if (next_bottom >= 0 && next_s - col.s < h) {
+          col.bottom = next_bottom;
+          col.s = next_s;
+        } else if (col.bottom < 0) {
+          col.bottom = addFoot(chainPoint(c, col.s));
+        }
       }
       col.hb = chainSpacing(c, col.s);
       cols.push_back(col);
@@ -475,19 +499,20 @@ class StripMesher {
     }
     columns.push_back(last);
     bottom_s.push_back(reflex ? 0.0 : chain.total());
-    // The element under each strip and boundary edge: that of the chain edge under its middle.
-    auto elementUnder = [&](size_t c) {
+    // The element under a stretch of the boundary: that of the chain edge under its middle.
+    auto elementUnder = [&](double s0, double s1) {
       if (reflex) return sd.element;
-      return d_.edges[chain.edges[chain.edgeAt(0.5 * (bottom_s[c] + bottom_s[c + 1]))]].element;
+      return d_.edges[chain.edges[chain.edgeAt(0.5 * (s0 + s1))]].element;
     };
-    for (size_t c = 0; c + 1 < columns.size(); ++c) strip(columns[c], columns[c + 1], s, elementUnder(c));
+    for (size_t c = 0; c + 1 < columns.size(); ++c)
+      strip(columns[c], columns[c + 1], s, elementUnder(bottom_s[c], bottom_s[c + 1]));
     if (reflex) return;
     // Boundary edges, and the feet made here slide along their chain edge between their neighbours.
     std::vector<size_t> feet;  // column indices of the distinct bottoms
     for (size_t c = 0; c < columns.size(); ++c)
       if (feet.empty() || columns[feet.back()].front() != columns[c].front()) feet.push_back(c);
     for (size_t f = 0; f + 1 < feet.size(); ++f) {
-      const MatElement& el = axis_.elements[elementUnder(feet[f])];
+      const MatElement& el = axis_.elements[elementUnder(bottom_s[feet[f]], bottom_s[feet[f + 1]])];
       mesh_.boundary.push_back({columns[feet[f]].front(), columns[feet[f + 1]].front(), el.loop, el.element});
     }
     is_foot_.resize(mesh_.nodes.size(), 0);
