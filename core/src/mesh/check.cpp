@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -27,8 +27,18 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
   // Areas about a point of the mesh, not the origin: a drawing far from it would lose digits.
   const Vec2 origin = n > 0 ? mesh.nodes[0] : Vec2{0.0};
   double area = 0.0;
-  // Each undirected edge: how many triangles use it in each direction.
-  std::map<std::pair<int, int>, std::pair<int, int>> uses;
+  // Every triangle side as (low node, high node, forward), sorted: equal keys are one edge. A sort
+  // rather than a map: the pipeline checks every mesh it makes, millions of triangles among them.
+  struct Side {
+    uint64_t key;
+    bool forward;
+    bool operator<(const Side& o) const { return key != o.key ? key < o.key : forward < o.forward; }
+  };
+  auto keyOf = [](int p, int q) {
+    return (static_cast<uint64_t>(std::min(p, q)) << 32) | static_cast<uint32_t>(std::max(p, q));
+  };
+  std::vector<Side> sides;
+  sides.reserve(3 * nt);
   for (size_t t = 0; t < nt; ++t) {
     const auto& v = mesh.triangles[t];
     bool in_range = true;
@@ -43,22 +53,28 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
     area += 0.5 * twice;
     for (int k = 0; k < 3; ++k) {
       const int p = v[k], q = v[(k + 1) % 3];
-      auto& u = uses[{std::min(p, q), std::max(p, q)}];
-      (p < q ? u.first : u.second)++;
+      sides.push_back({keyOf(p, q), p < q});
     }
   }
-  std::map<std::pair<int, int>, int> boundary;  // directed boundary edges
-  for (const auto& e : mesh.boundary) boundary[{e.a, e.b}]++;
+  std::sort(sides.begin(), sides.end());
+  std::vector<uint64_t> boundary;  // directed boundary edges, as key * 2 + forward
+  boundary.reserve(mesh.boundary.size());
+  for (const auto& e : mesh.boundary) boundary.push_back(keyOf(e.a, e.b) * 2 + (e.a < e.b));
+  std::sort(boundary.begin(), boundary.end());
   size_t edges = 0, open_edges = 0;
-  for (const auto& [key, u] : uses) {
+  for (size_t i = 0; i < sides.size();) {
+    size_t j = i;
+    int forward = 0, backward = 0;
+    for (; j < sides.size() && sides[j].key == sides[i].key; ++j) (sides[j].forward ? forward : backward)++;
     ++edges;
-    if (u.first > 1 || u.second > 1) report("edge ", key.first, "-", key.second, ": in more than two triangles");
-    if (u.first + u.second == 1) {
+    const int lo = static_cast<int>(sides[i].key >> 32), hi = static_cast<int>(sides[i].key & 0xffffffffu);
+    if (forward > 1 || backward > 1) report("edge ", lo, "-", hi, ": in more than two triangles");
+    if (forward + backward == 1) {
       ++open_edges;
-      const auto directed = u.first == 1 ? key : std::pair{key.second, key.first};
-      if (!boundary.count(directed))
-        report("edge ", directed.first, "-", directed.second, ": on the mesh boundary but not a boundary edge");
+      if (!std::binary_search(boundary.begin(), boundary.end(), sides[i].key * 2 + (forward == 1)))
+        report("edge ", forward ? lo : hi, "-", forward ? hi : lo, ": on the mesh boundary but not a boundary edge");
     }
+    i = j;
   }
   if (open_edges != mesh.boundary.size())
     report(mesh.boundary.size(), " boundary edges for ", open_edges, " edges in one triangle");

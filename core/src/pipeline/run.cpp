@@ -71,9 +71,15 @@ bool meshRegions(Result& r) {
       region.coarse = coarseMesh(region.axis, region.decomposition);
       return region.coarse.error;
     });
-  return eachRegion(r, Stage::Mesh, "mesh", &StageSeconds::mesh, [&](Region& region) {
+  return eachRegion(r, Stage::Mesh, "mesh", &StageSeconds::mesh, [&](Region& region) -> std::string {
     region.mesh = meshDecomposition(region.axis, region.decomposition, r.params.mesh);
-    return region.mesh.error;
+    if (!region.mesh.error.empty()) return region.mesh.error;
+    // A mesh that is not a conforming triangulation of the region is an error, never an output.
+    const std::vector<std::string> problems =
+        checkMesh(region.mesh, region.shape, 1e-8 * region.shape.boundingBox().diagonal(), 1e-8);
+    if (problems.empty()) return "";
+    region.mesh = {};
+    return "the mesh failed its own check (" + problems.front() + "); please report this input";
   });
 }
 
