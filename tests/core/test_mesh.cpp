@@ -4,19 +4,18 @@
 // conforming triangulation of exactly the region (checkMesh: no inverted triangle, interior edges in two
 // triangles, Euler characteristic, area up to the chords of arcs, boundary nodes on the boundary), and
 // every decomposition must tile it with three- and four-sided subdomains (checkDecomposition).
-#include <matmesh/approximate.hpp>
-#include <matmesh/io.hpp>
-#include <matmesh/mesh.hpp>
-
-#include "test_util.hpp"
-
 #include <doctest/doctest.h>
 
 #include <filesystem>
 #include <map>
+#include <matmesh/approximate.hpp>
+#include <matmesh/io.hpp>
+#include <matmesh/mesh.hpp>
 #include <random>
 #include <set>
 #include <sstream>
+
+#include "test_util.hpp"
 
 using namespace matmesh;
 
@@ -80,7 +79,8 @@ TEST_CASE("mesh: every shipped sample meshes into a valid conforming mesh") {
         REQUIRE(s < static_cast<int>(m.decomposition.subdomains.size()));
         const Subdomain& sd = m.decomposition.subdomains[s];
         bool under = sd.element == m.mesh.triangle_element[t];
-        for (int b : sd.boundary) under = under || m.decomposition.edges[b].element == m.mesh.triangle_element[t];
+        for (int b : sd.boundary)
+          under = under || m.decomposition.edges[b].element == m.mesh.triangle_element[t];
         CHECK(under);
       }
     }
@@ -91,13 +91,15 @@ TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming mesh
   // splines_*.dxf once left a sliver hole: two branch points at one place (a branch of length zero)
   // gave two feet and two ribs there.
   for (const char* folder : {"svg", "dxf"}) {
-    for (const auto& entry : std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".svg" && ext != ".dxf") continue;
       const pipeline::Result loaded = test::prepareFile(entry.path().string());
       REQUIRE(loaded.ok());
       for (size_t k = 0; k < loaded.regions.size(); ++k)
-        meshAndCheck(loaded.regions[k].shape, {}, entry.path().filename().string() + " region " + std::to_string(k + 1));
+        meshAndCheck(loaded.regions[k].shape, {},
+                     entry.path().filename().string() + " region " + std::to_string(k + 1));
     }
   }
 }
@@ -105,12 +107,14 @@ TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming mesh
 TEST_CASE("mesh: squares, regular polygons, discs and rings") {
   meshAndCheck(Shape{test::rectangle({0, 0}, {1, 1}), {}}, {}, "unit square");
   for (int n : {3, 4, 5, 6, 7, 8, 12, 17, 40, 64}) {
-    meshAndCheck(Shape{test::regularPolygon({0, 0}, 1, n, 0.1), {}}, {}, "regular " + std::to_string(n) + "-gon");
+    meshAndCheck(Shape{test::regularPolygon({0, 0}, 1, n, 0.1), {}}, {},
+                 "regular " + std::to_string(n) + "-gon");
   }
   meshAndCheck(Shape{test::circle({0, 0}, 1), {}}, {}, "disc");
   meshAndCheck(Shape{test::circle({0, 0}, 2), {test::circle({0, 0}, 1)}}, {}, "concentric ring");
   meshAndCheck(Shape{test::circle({0, 0}, 2), {test::circle({0.4, 0.2}, 1)}}, {}, "eccentric ring");
-  meshAndCheck(Shape{test::rectangle({-2, -2}, {2, 2}), {test::circle({0.3, 0}, 1)}}, {}, "square with a disc hole");
+  meshAndCheck(Shape{test::rectangle({-2, -2}, {2, 2}), {test::circle({0.3, 0}, 1)}}, {},
+               "square with a disc hole");
   meshAndCheck(roundedRectangle({0, 0}, {6, 3}, 0.7), {}, "rounded rectangle");
   meshAndCheck(roundedRectangle({0, 0}, {6, 2}, 0.99), {}, "nearly a stadium");
 }
@@ -131,9 +135,10 @@ TEST_CASE("mesh: parallel walls, an L, holes a hair apart") {
   }
   meshAndCheck(Shape{test::polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}), {}}, {}, "L-shape");
   for (double gap : {1e-1, 1e-3, 1e-5}) {
-    meshAndCheck(Shape{test::rectangle({0, 0}, {4, 2}),
-                       {test::rectangle({0.5, 0.5}, {1.9, 1.5}), test::rectangle({1.9 + gap, 0.5}, {3.5, 1.5})}},
-                 {}, "holes " + std::to_string(gap) + " apart");
+    meshAndCheck(
+        Shape{test::rectangle({0, 0}, {4, 2}),
+              {test::rectangle({0.5, 0.5}, {1.9, 1.5}), test::rectangle({1.9 + gap, 0.5}, {3.5, 1.5})}},
+        {}, "holes " + std::to_string(gap) + " apart");
   }
 }
 
@@ -165,13 +170,15 @@ TEST_CASE("mesh: --size and --max-size set the spacing, deterministic output") {
   const Meshed m = meshAndCheck(square, bounded);
   double longest = 0.0;
   for (const auto& t : m.mesh.triangles)
-    for (int k = 0; k < 3; ++k) longest = std::max(longest, distance(m.mesh.nodes[t[k]], m.mesh.nodes[t[(k + 1) % 3]]));
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, distance(m.mesh.nodes[t[k]], m.mesh.nodes[t[(k + 1) % 3]]));
   CHECK(longest < 2.0 * 0.25);
   CHECK(meshAndCheck(square, bounded).mesh == m.mesh);
 }
 
 TEST_CASE("mesh: refinement near a hole bisects there and stays conforming") {
-  const Shape plate{test::rectangle({0, 0}, {10, 6}), {test::circle({3, 3}, 1), test::rectangle({6, 2}, {8, 4})}};
+  const Shape plate{test::rectangle({0, 0}, {10, 6}),
+                    {test::circle({3, 3}, 1), test::rectangle({6, 2}, {8, 4})}};
   const Meshed base = meshAndCheck(plate);
   MeshParams params;
   params.refine.push_back({1, -1, {}, 0.25});  // hole 1: the circle

@@ -13,9 +13,8 @@
 // on the boundary: a convex vertex) or where the element is a reflex vertex (all ribs meet there).
 #pragma once
 
-#include <matmesh/mat.hpp>
-
 #include <array>
+#include <matmesh/mat.hpp>
 #include <string>
 #include <vector>
 
@@ -44,9 +43,9 @@ struct DecomposeParams {
 /// A vertex of the decomposition: a branch point of the axis, or the foot of one on a boundary element.
 struct DecompositionVertex {
   Vec2 position{0.0};
-  double r = 0.0;           // radius function (0 on the boundary)
-  int branch_point = -1;    // the axis's branch point, -1 for a foot or a vertex a rule made
-  int element = -1;         // a foot: the MAT element it lies on
+  double r = 0.0;         // radius function (0 on the boundary)
+  int branch_point = -1;  // the axis's branch point, -1 for a foot or a vertex a rule made
+  int element = -1;       // a foot: the MAT element it lies on
   bool operator==(const DecompositionVertex&) const = default;
 };
 
@@ -60,12 +59,12 @@ struct DecompositionEdge {
   };
   Kind kind = Kind::Segment;
   int v0 = -1, v1 = -1;
-  int element = -1;    // Boundary: the element; Segment as a rib: the element it is normal to
-  int branch = -1;     // Branch: the MA branch
+  int element = -1;           // Boundary: the element; Segment as a rib: the element it is normal to
+  int branch = -1;            // Branch: the MA branch
   double s0 = 0.0, s1 = 0.0;  // Boundary: 0..1 along a line, angle offset/sweep 0..1 along an arc;
                               // Branch: MaBranch curve parameters t
-  bool rib = false;    // a rib, from a branch point (v0) down to its foot (v1) on `element`: a Segment,
-                       // or a Branch normal to the element at a boundary vertex (a Voronoi edge)
+  bool rib = false;  // a rib, from a branch point (v0) down to its foot (v1) on `element`: a Segment,
+                     // or a Branch normal to the element at a boundary vertex (a Voronoi edge)
   int left = -1, right = -1;  // subdomains on each side walking v0 → v1 (-1: outside the region)
   bool operator==(const DecompositionEdge&) const = default;
 };
@@ -89,17 +88,17 @@ const char* ruleName(Rule r);
 /// unless their index is stored as ~index. `inner` are the ribs and joint edges inside it (removed by a
 /// rule), as (upper vertex, vertex on the boundary): the mesh keeps them as columns of its strips.
 struct Subdomain {
-  int element = -1;   // the MAT element under most of it (whose Voronoi region holds most of it)
-  int branch = -1;    // the MA branch (or Voronoi edge) its far side lies on before any rule
+  int element = -1;  // the MAT element under most of it (whose Voronoi region holds most of it)
+  int branch = -1;   // the MA branch (or Voronoi edge) its far side lies on before any rule
   std::vector<int> boundary;
   int rib_a = -1, rib_b = -1;
   std::vector<int> far;  // edge indices, ~index when walked v1 → v0
   std::vector<std::array<int, 2>> inner;
-  int sides = 4;      // 3 or 4
-  double length_scale = 0.0;  // the largest radius function value on it (at a constriction: the
-                              // radius at its initial branch point when smaller)
+  int sides = 4;                // 3 or 4
+  double length_scale = 0.0;    // the largest radius function value on it (at a constriction: the
+                                // radius at its initial branch point when smaller)
   std::vector<int> neighbours;  // subdomains sharing an edge, ascending
-  unsigned rules = 0;  // Rule bits
+  unsigned rules = 0;           // Rule bits
   bool operator==(const Subdomain&) const = default;
 };
 

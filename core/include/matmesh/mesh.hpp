@@ -5,9 +5,8 @@
 // Patrikalakis (1992), the second half of Algorithm 3.
 #pragma once
 
-#include <matmesh/decompose.hpp>
-
 #include <array>
+#include <matmesh/decompose.hpp>
 #include <string>
 #include <vector>
 
@@ -72,7 +71,8 @@ struct CoarseMesh {
   std::vector<int> cell_element;
   /// Boundary edges as three-node lines: corner a, corner b, mid-side node.
   std::vector<std::array<int, 3>> boundary;
-  std::vector<MeshBoundaryEdge> boundary_tags;  // loop and element of each boundary entry (a, b as in boundary)
+  std::vector<MeshBoundaryEdge>
+      boundary_tags;  // loop and element of each boundary entry (a, b as in boundary)
   std::string error;
   bool operator==(const CoarseMesh&) const = default;
 };
@@ -86,7 +86,7 @@ struct MeshQuality {
   double mean_radius_ratio = 0.0, min_radius_ratio = 0.0;
   double area = 0.0;
   std::array<int, 10> radius_ratio_histogram{};  // counts in [0, 0.1), …, [0.9, 1]
-  int worst_triangle = -1;  // the one of smallest radius ratio
+  int worst_triangle = -1;                       // the one of smallest radius ratio
   bool operator==(const MeshQuality&) const = default;
 };
 MeshQuality meshQuality(const Mesh& mesh);

@@ -1,12 +1,11 @@
 // Points along decomposition edges and the invariant checker of a decomposition (decompose.hpp): what
 // tests, the CLI and the viewer rely on — closed three- and four-sided cycles, consistent sides, and
 // subdomains that tile the region (their areas sum to its area).
+#include <cmath>
 #include <matmesh/decompose.hpp>
+#include <sstream>
 
 #include "element_param.hpp"
-
-#include <cmath>
-#include <sstream>
 
 namespace matmesh {
 
@@ -16,8 +15,10 @@ Vec2 edgePoint(const MedialAxis& axis, const Decomposition& d, const Decompositi
   switch (e.kind) {
     case DecompositionEdge::Kind::Boundary:
       return detail::elementPoint(axis.elements[e.element], e.s0 + u * (e.s1 - e.s0));
-    case DecompositionEdge::Kind::Branch: return axis.branches[e.branch].at(e.s0 + u * (e.s1 - e.s0));
-    case DecompositionEdge::Kind::Segment: break;
+    case DecompositionEdge::Kind::Branch:
+      return axis.branches[e.branch].at(e.s0 + u * (e.s1 - e.s0));
+    case DecompositionEdge::Kind::Segment:
+      break;
   }
   const Vec2 a = d.vertices[e.v0].position, b = d.vertices[e.v1].position;
   return a + u * (b - a);

@@ -9,24 +9,27 @@
 // subdomain whose far side shrinks to the centre.
 //
 // The processing rules of 4.2.2 then reshape badly shaped subdomains (rules.cpp).
-#include <matmesh/decompose.hpp>
-
-#include "element_param.hpp"
-#include "piece.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <matmesh/decompose.hpp>
 #include <unordered_map>
+
+#include "element_param.hpp"
+#include "piece.hpp"
 
 namespace matmesh {
 
 const char* ruleName(Rule r) {
   switch (r) {
-    case Rule::MergedShortBranch: return "merged short branch";
-    case Rule::MergedNarrowTriangle: return "merged narrow triangle";
-    case Rule::JoinedShortElements: return "joined short elements";
-    case Rule::RemovedReflexRegion: return "removed reflex region";
+    case Rule::MergedShortBranch:
+      return "merged short branch";
+    case Rule::MergedNarrowTriangle:
+      return "merged narrow triangle";
+    case Rule::JoinedShortElements:
+      return "joined short elements";
+    case Rule::RemovedReflexRegion:
+      return "removed reflex region";
   }
   return "?";
 }
@@ -35,10 +38,10 @@ namespace {
 
 using detail::Chain;
 using detail::elementLength;
-using detail::Foot;
-using detail::Piece;
 using detail::elementPoint;
+using detail::Foot;
 using detail::footParam;
+using detail::Piece;
 
 class Builder {
  public:
@@ -75,10 +78,10 @@ class Builder {
   const MedialAxis& axis_;
   const DecomposeParams& params_;
   Decomposition d_;
-  std::vector<int> same_;         // union-find of coincident branch points
-  std::vector<int> bp_vertex_;    // branch point (its representative) -> vertex
-  std::vector<int> branch_edge_;  // MA branch -> edge (when it is a far side)
-  std::vector<int> chain_index_;  // element -> its index in the chain being decomposed, else -1
+  std::vector<int> same_;                    // union-find of coincident branch points
+  std::vector<int> bp_vertex_;               // branch point (its representative) -> vertex
+  std::vector<int> branch_edge_;             // MA branch -> edge (when it is a far side)
+  std::vector<int> chain_index_;             // element -> its index in the chain being decomposed, else -1
   std::map<std::pair<int, int>, int> feet_;  // (vertex, element) -> foot vertex
   std::map<std::pair<int, int>, int> ribs_;  // (upper vertex, foot vertex) -> rib edge
 
@@ -137,7 +140,8 @@ class Builder {
     if ((1.0 - u) * len <= snap) return {1.0, pointVertex(last)};
     if (!make) return {u, -1};
     // A foot in the element's interior belongs to this element alone; a pole has one per side.
-    const auto key = std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : pointVertex(bp), ei);
+    const auto key =
+        std::make_pair(isPole(e, bp) ? -1 - static_cast<int>(d_.vertices.size()) : pointVertex(bp), ei);
     auto [it, inserted] = feet_.try_emplace(key, -1);
     if (inserted) {
       it->second = static_cast<int>(d_.vertices.size());
@@ -340,7 +344,8 @@ class Builder {
   // Whether half-edge `he` is the Voronoi edge at a joint inside the chain (between members i and i + 1,
   // at the end of member i): not a side of the chain's regions but inside them.
   bool jointEdge(const HalfEdge& he, const std::vector<int>& members) {
-    if (he.kind != HalfEdge::Kind::Branch || he.twin < 0 || !axis_.branches[he.index].voronoi_edge) return false;
+    if (he.kind != HalfEdge::Kind::Branch || he.twin < 0 || !axis_.branches[he.index].voronoi_edge)
+      return false;
     const int i = chain_index_[axis_.regions[he.region].element];
     const int j = chain_index_[axis_.regions[axis_.half_edges[he.twin].region].element];
     if (i < 0 || j < 0 || std::abs(i - j) != 1) return false;
@@ -352,7 +357,8 @@ class Builder {
     Chain chain;
     chain.members = members;
     chain.prefix.push_back(0.0);
-    for (int e : members) chain.prefix.push_back(chain.prefix.back() + elementLength(axis_.elements[e], 0.0, 1.0));
+    for (int e : members)
+      chain.prefix.push_back(chain.prefix.back() + elementLength(axis_.elements[e], 0.0, 1.0));
     for (size_t i = 0; i < members.size(); ++i) chain_index_[members[i]] = static_cast<int>(i);
     const int k = static_cast<int>(members.size());
     const int start_h = axis_.regions[members.back()].half_edge;
@@ -406,7 +412,8 @@ class Builder {
       pieces.push_back({a, b, top_a, top_b, {d_.edges[far].v0 == top_b ? far : ~far}, he.index, 0, {}});
     }
     if (previous_foot.vertex != pointVertex(axis_.half_edges[end_h].origin) && previous_foot.u > 0.0) {
-      d_ = fail("the Voronoi region of element " + std::to_string(members.front()) + " does not reach its start");
+      d_ = fail("the Voronoi region of element " + std::to_string(members.front()) +
+                " does not reach its start");
       return false;
     }
     if (params_.merge_narrow) detail::mergeNarrowPieces(axis_, d_, chain, params_, pieces, d_.rules);

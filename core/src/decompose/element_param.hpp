@@ -3,10 +3,9 @@
 // (so a foot lies on the circle exactly). Shared by the decomposition and the mesh.
 #pragma once
 
-#include <matmesh/mat.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <matmesh/mat.hpp>
 
 namespace matmesh::detail {
 
@@ -23,9 +22,12 @@ inline Vec2 elementPoint(const MatElement& e, double u) {
   if (u <= 0.0) return e.start;
   if (u >= 1.0) return e.end;
   switch (e.kind) {
-    case MatElement::Kind::Line: return e.start + u * (e.end - e.start);
-    case MatElement::Kind::ReflexVertex: return e.center;
-    case MatElement::Kind::Arc: break;
+    case MatElement::Kind::Line:
+      return e.start + u * (e.end - e.start);
+    case MatElement::Kind::ReflexVertex:
+      return e.center;
+    case MatElement::Kind::Arc:
+      break;
   }
   const double a = std::atan2(e.start.y - e.center.y, e.start.x - e.center.x) + u * arcSweep(e);
   return e.center + e.radius * Vec2{std::cos(a), std::sin(a)};
@@ -36,13 +38,15 @@ inline Vec2 elementPoint(const MatElement& e, double u) {
 /// branch arriving there).
 inline double footParam(const MatElement& e, Vec2 p, Vec2 direction = Vec2{0.0}) {
   switch (e.kind) {
-    case MatElement::Kind::ReflexVertex: return 0.0;
+    case MatElement::Kind::ReflexVertex:
+      return 0.0;
     case MatElement::Kind::Line: {
       const Vec2 d = e.end - e.start;
       const double len2 = dot(d, d);
       return len2 > 0 ? std::clamp(dot(p - e.start, d) / len2, 0.0, 1.0) : 0.0;
     }
-    case MatElement::Kind::Arc: break;
+    case MatElement::Kind::Arc:
+      break;
   }
   Vec2 v = p - e.center;
   if (dot(direction, direction) > 0) v = direction;
@@ -60,9 +64,12 @@ inline double footParam(const MatElement& e, Vec2 p, Vec2 direction = Vec2{0.0})
 /// Length of the element between parameters u0 and u1.
 inline double elementLength(const MatElement& e, double u0, double u1) {
   switch (e.kind) {
-    case MatElement::Kind::ReflexVertex: return 0.0;
-    case MatElement::Kind::Line: return std::abs(u1 - u0) * distance(e.start, e.end);
-    case MatElement::Kind::Arc: break;
+    case MatElement::Kind::ReflexVertex:
+      return 0.0;
+    case MatElement::Kind::Line:
+      return std::abs(u1 - u0) * distance(e.start, e.end);
+    case MatElement::Kind::Arc:
+      break;
   }
   return std::abs(u1 - u0) * std::abs(arcSweep(e)) * e.radius;
 }

@@ -2,10 +2,9 @@
 // pieces of one Voronoi region before any rib between them exists.
 #pragma once
 
-#include <matmesh/decompose.hpp>
-
 #include <algorithm>
 #include <array>
+#include <matmesh/decompose.hpp>
 #include <vector>
 
 namespace matmesh::detail {

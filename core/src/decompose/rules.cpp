@@ -5,12 +5,11 @@
 // neighbour). Merging two consecutive pieces of a region drops the rib between them: the merged piece
 // faces a far side of several edges, which the mesh maps onto the element just as one (every point of a
 // Voronoi region projects onto its element inside the region, so the strips stay inside it).
-#include "piece.hpp"
-
-#include "element_param.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "element_param.hpp"
+#include "piece.hpp"
 
 namespace matmesh::detail {
 
@@ -39,12 +38,11 @@ Measure measure(const Decomposition& d, const Chain& chain, const Piece& p) {
   return m;
 }
 
-// Whether pieces i and i + 1 may merge: they share a rib of nonzero length (the second follows the first along the
-// boundary); through a rib of length zero the far side touches the boundary and a merged piece would
-// pinch there.
-// Nor when both face the same edge of the axis from its two sides (a branch between two members of a
-// chain that are not neighbours, meeting the chain's regions at one point): the merged piece would
-// fold along it.
+// Whether pieces i and i + 1 may merge: they share a rib of nonzero length (the second follows the first
+// along the boundary); through a rib of length zero the far side touches the boundary and a merged piece
+// would pinch there. Nor when both face the same edge of the axis from its two sides (a branch between two
+// members of a chain that are not neighbours, meeting the chain's regions at one point): the merged piece
+// would fold along it.
 bool adjacent(const std::vector<Piece>& p, size_t i) {
   if (!(i + 1 < p.size() && p[i].a.vertex == p[i + 1].b.vertex && p[i].top_a == p[i + 1].top_b &&
         p[i].top_a != p[i].a.vertex))
@@ -76,7 +74,8 @@ void mergeNarrowPieces(const MedialAxis& axis, const Decomposition& d, const Cha
     }
     // Into the wider neighbour.
     bool into_right = right;
-    if (left && right) into_right = measure(d, chain, pieces[i + 1]).width > measure(d, chain, pieces[i - 1]).width;
+    if (left && right)
+      into_right = measure(d, chain, pieces[i + 1]).width > measure(d, chain, pieces[i - 1]).width;
     const size_t first = into_right ? i : i - 1;
     Piece& p = pieces[first];
     const Piece& q = pieces[first + 1];
@@ -88,10 +87,18 @@ void mergeNarrowPieces(const MedialAxis& axis, const Decomposition& d, const Cha
       rule = Rule::JoinedShortElements;
     if (atReflexVertex(axis, chain, pieces[i])) rule = Rule::RemovedReflexRegion;
     switch (rule) {
-      case Rule::MergedShortBranch: counts.merged_short_branches++; break;
-      case Rule::MergedNarrowTriangle: counts.merged_narrow_triangles++; break;
-      case Rule::JoinedShortElements: counts.joined_short_elements++; break;
-      case Rule::RemovedReflexRegion: counts.removed_reflex_regions++; break;
+      case Rule::MergedShortBranch:
+        counts.merged_short_branches++;
+        break;
+      case Rule::MergedNarrowTriangle:
+        counts.merged_narrow_triangles++;
+        break;
+      case Rule::JoinedShortElements:
+        counts.joined_short_elements++;
+        break;
+      case Rule::RemovedReflexRegion:
+        counts.removed_reflex_regions++;
+        break;
     }
     p.inner.push_back({p.top_a, p.a.vertex});
     p.inner.insert(p.inner.end(), q.inner.begin(), q.inner.end());

@@ -1,11 +1,10 @@
 // The invariant checker of a fine mesh (mesh.hpp): what every test, fuzzer and `matmesh mesh --check`
 // asserts: a conforming, valid triangulation of exactly the region, its boundary on the boundary.
-#include <matmesh/mesh.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <matmesh/mesh.hpp>
 #include <sstream>
 
 namespace matmesh {
@@ -72,7 +71,8 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
     if (forward + backward == 1) {
       ++open_edges;
       if (!std::binary_search(boundary.begin(), boundary.end(), sides[i].key * 2 + (forward == 1)))
-        report("edge ", forward ? lo : hi, "-", forward ? hi : lo, ": on the mesh boundary but not a boundary edge");
+        report("edge ", forward ? lo : hi, "-", forward ? hi : lo,
+               ": on the mesh boundary but not a boundary edge");
     }
     i = j;
   }
@@ -122,7 +122,8 @@ std::vector<std::string> checkMesh(const Mesh& mesh, const Shape& shape, double 
     for (int k : {e.a, e.b}) {
       if (k < 0 || k >= n) continue;
       const double off = distanceTo(*el, mesh.nodes[k]);
-      if (off > tolerance) report("boundary node ", k, " is ", off, " off element ", e.element, " of loop ", e.loop);
+      if (off > tolerance)
+        report("boundary node ", k, " is ", off, " off element ", e.element, " of loop ", e.loop);
     }
   }
   return problems;

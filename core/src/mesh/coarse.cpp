@@ -2,9 +2,8 @@
 // used as a FE mesh in a p-version FEA"): every subdomain as one second-order element, its corners the
 // decomposition's vertices and its mid-side nodes the middle of each side on the side itself (on the arc,
 // on the conic branch), shared with the neighbour across the side.
-#include <matmesh/mesh.hpp>
-
 #include <map>
+#include <matmesh/mesh.hpp>
 
 namespace matmesh {
 

@@ -2,9 +2,8 @@
 // the refinement, each working on a Mesh in place.
 #pragma once
 
-#include <matmesh/mesh.hpp>
-
 #include <functional>
+#include <matmesh/mesh.hpp>
 #include <vector>
 
 namespace matmesh::detail {

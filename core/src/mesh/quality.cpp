@@ -1,11 +1,10 @@
 // Shape measures of triangles and meshes (mesh.hpp, DESIGN.md --stats): angles and the radius ratio
 // 2·r_in/r_circ, which is 1 for an equilateral triangle and 0 for a degenerate one.
+#include <algorithm>
+#include <cmath>
 #include <matmesh/mesh.hpp>
 
 #include "mesh_internal.hpp"
-
-#include <algorithm>
-#include <cmath>
 
 namespace matmesh {
 

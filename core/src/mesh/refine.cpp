@@ -5,14 +5,13 @@
 // triangles sharing it (or a boundary edge), and bisect that one; repeat until the triangle itself is
 // split. Every bisection is conforming by construction. A boundary edge's new node is put on its
 // boundary element (on the circle of an arc). Triangles keep their subdomain and element.
-#include "mesh_internal.hpp"
-
-#include "../decompose/element_param.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <unordered_map>
+
+#include "../decompose/element_param.hpp"
+#include "mesh_internal.hpp"
 
 namespace matmesh::detail {
 

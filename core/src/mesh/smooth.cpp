@@ -6,10 +6,10 @@
 // (the strips' diagonals are chosen one strip at a time; a flip across a strip's side evens out their
 // differing node counts), so the mesh stays conforming along the subdomains' sides and every triangle
 // stays in its subdomain.
-#include "mesh_internal.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "mesh_internal.hpp"
 
 namespace matmesh::detail {
 
@@ -141,7 +141,8 @@ void laplacian(Mesh& mesh, NodeMotion& motion, const EdgeCurve& curve) {
     if (freedom == NodeFreedom::Slide) {
       Slide& s = motion.slide[v];
       auto paramOf = [&](int w, double end) {
-        return motion.freedom[w] == NodeFreedom::Slide && motion.slide[w].edge == s.edge ? motion.slide[w].u : end;
+        return motion.freedom[w] == NodeFreedom::Slide && motion.slide[w].edge == s.edge ? motion.slide[w].u
+                                                                                         : end;
       };
       const double lo = paramOf(s.prev, 0.0), hi = paramOf(s.next, 1.0);
       const double delta = 1e-3 * (hi - lo);
@@ -158,7 +159,8 @@ void laplacian(Mesh& mesh, NodeMotion& motion, const EdgeCurve& curve) {
     const double from_u = freedom == NodeFreedom::Slide ? motion.slide[v].u : 0.0;
     for (double step : {1.0, 0.5, 0.25}) {
       const double try_u = from_u + step * (u - from_u);
-      const Vec2 at = freedom == NodeFreedom::Slide ? curve(motion.slide[v].edge, try_u) : from + step * (target - from);
+      const Vec2 at =
+          freedom == NodeFreedom::Slide ? curve(motion.slide[v].edge, try_u) : from + step * (target - from);
       if (worstAround(mesh, inc, v, at) > before) {
         mesh.nodes[v] = at;
         if (freedom == NodeFreedom::Slide) motion.slide[v].u = try_u;

@@ -4,13 +4,13 @@
 // finest of their spacings; the spacing is then limited so that it grows by at most (grading − 1) times
 // the distance travelled along the decomposition's edges (a Dijkstra pass from every vertex at once), so
 // neighbouring subdomains of very different scales do not meet with slivers.
-#include "mesh_internal.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
+
+#include "mesh_internal.hpp"
 
 namespace matmesh::detail {
 

@@ -8,14 +8,13 @@
 // length zero) becomes a fan of triangles at that corner; at a reflex vertex all strips share their
 // bottom node, in a sector of a convex arc their top node. Then smoothing (smooth.cpp) and refinement
 // (refine.cpp). Linear in the number of triangles: every node is placed by its own strip, no search.
+#include <algorithm>
+#include <cmath>
 #include <matmesh/mesh.hpp>
+#include <unordered_map>
 
 #include "../decompose/element_param.hpp"
 #include "mesh_internal.hpp"
-
-#include <algorithm>
-#include <cmath>
-#include <unordered_map>
 
 namespace matmesh {
 
@@ -40,8 +39,8 @@ std::vector<double> gradedFractions(int n, double h0, double h1) {
 
 // Segments over `length` at a spacing going linearly from h0 to h1: ∫ ds / h, rounded, at least one.
 int segmentCount(double length, double h0, double h1) {
-  const double integral = std::abs(h1 - h0) < 1e-9 * h0 ? length / h0
-                                                         : length * std::log(h1 / h0) / (h1 - h0);
+  const double integral =
+      std::abs(h1 - h0) < 1e-9 * h0 ? length / h0 : length * std::log(h1 / h0) / (h1 - h0);
   return std::max(1, static_cast<int>(std::lround(integral)));
 }
 
@@ -193,7 +192,8 @@ class StripMesher {
         ++i;
       }
     }
-    if (shared_top && !(shared_bottom && p == 0 && q == 0)) triangle(l[p], r[q], l.back(), subdomain, element);
+    if (shared_top && !(shared_bottom && p == 0 && q == 0))
+      triangle(l[p], r[q], l.back(), subdomain, element);
   }
 
   // Interior column from `bottom` to `top` with `count` nodes graded from spacing hb to ht.
@@ -276,8 +276,9 @@ class StripMesher {
   // node of the far side from its foot (the discrete dual), those kept from ribs that rules removed,
   // one at each joint of the chain, and fans where the boundary is longer than the far side between two
   // feet (a convex arc) or where feet crowd (a concave one: they share their bottom).
-  std::vector<ColumnEnds> interiorColumns(const Subdomain& sd, const BoundaryChain& c, const std::vector<int>& tops,
-                                          const std::vector<int>& top_branch, const std::vector<double>& top_spacing) {
+  std::vector<ColumnEnds> interiorColumns(const Subdomain& sd, const BoundaryChain& c,
+                                          const std::vector<int>& tops, const std::vector<int>& top_branch,
+                                          const std::vector<double>& top_spacing) {
     const int n = static_cast<int>(tops.size()) - 1;
     // Where the chain's vertices are (s), and which of its edges lie on each element: a foot is found on
     // the elements of the branch it comes from, never by a search along the whole chain.
@@ -353,12 +354,14 @@ class StripMesher {
     for (size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return out[x].s < out[y].s; });
     bool monotone = true;
-    for (size_t k = 1; k < order.size(); ++k) monotone = monotone && out[order[k]].top_index >= out[order[k - 1]].top_index;
+    for (size_t k = 1; k < order.size(); ++k)
+      monotone = monotone && out[order[k]].top_index >= out[order[k - 1]].top_index;
     if (!monotone) {
       // The far side does not project in order (an approximate axis): the projected feet by length
       // along the far side between the fixed ones instead.
       std::vector<double> along(n + 1, 0.0);
-      for (int i = 1; i <= n; ++i) along[i] = along[i - 1] + distance(mesh_.nodes[tops[i - 1]], mesh_.nodes[tops[i]]);
+      for (int i = 1; i <= n; ++i)
+        along[i] = along[i - 1] + distance(mesh_.nodes[tops[i - 1]], mesh_.nodes[tops[i]]);
       double s0 = 0.0, a0 = 0.0;
       for (size_t k = 0; k < out.size(); ++k) {
         if (fixed[k]) {
@@ -397,7 +400,8 @@ class StripMesher {
     last_s = 0.0;
     int last_bottom = sd.rib_a >= 0 ? vertexNode(d_.edges[c.edges.front()].v0) : -1;
     int last_top_index = 0;
-    auto fan = [&](double s_from, double s_to, int top_from, int top_to, bool to_corner_from, bool to_corner_to) {
+    auto fan = [&](double s_from, double s_to, int top_from, int top_to, bool to_corner_from,
+                   bool to_corner_to) {
       const double h = chainSpacing(c, 0.5 * (s_from + s_to));
       const int pieces = std::max(1, static_cast<int>(std::lround((s_to - s_from) / h)));
       for (int k = 1; k < pieces; ++k) {
@@ -411,8 +415,10 @@ class StripMesher {
     };
     for (size_t k = 0; k <= sorted.size(); ++k) {
       const bool end = k == sorted.size();
-      ColumnEnds col = end ? ColumnEnds{c.total(), vertexNode(d_.edges[c.edges.back()].v1), tops[n], n, 0.0, top_spacing[n]}
-                           : sorted[k];
+      ColumnEnds col =
+          end ? ColumnEnds{c.total(),     vertexNode(d_.edges[c.edges.back()].v1), tops[n], n, 0.0,
+                           top_spacing[n]}
+              : sorted[k];
       fan(last_s, col.s, last_top_index, col.top_index, cols.empty() && sd.rib_a < 0 && last_top_index == 0,
           end && sd.rib_b < 0);
       if (end) break;
@@ -452,7 +458,8 @@ class StripMesher {
   void meshSubdomain(int s) {
     const Subdomain& sd = d_.subdomains[s];
     const bool reflex = sd.boundary.empty();
-    const int va = reflex ? d_.edges[sd.rib_a >= 0 ? sd.rib_a : sd.rib_b].v1 : d_.edges[sd.boundary.front()].v0;
+    const int va =
+        reflex ? d_.edges[sd.rib_a >= 0 ? sd.rib_a : sd.rib_b].v1 : d_.edges[sd.boundary.front()].v0;
     const int vb = reflex ? va : d_.edges[sd.boundary.back()].v1;
     const int top_a = sd.rib_a >= 0 ? d_.edges[sd.rib_a].v0 : va;
 
@@ -524,7 +531,8 @@ class StripMesher {
       chainPoint(chain, bottom_s[feet[f]], &edge, &local);
       // A foot exactly at a joint is a vertex node, fixed; the others are inside their edge.
       motion_.freedom[node] = NodeFreedom::Slide;
-      motion_.slide[node] = {chain.edges[edge], local, columns[feet[f - 1]].front(), columns[feet[f + 1]].front()};
+      motion_.slide[node] = {chain.edges[edge], local, columns[feet[f - 1]].front(),
+                             columns[feet[f + 1]].front()};
     }
   }
 };
