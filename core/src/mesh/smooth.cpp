@@ -47,16 +47,19 @@ int sideOf(const std::array<int, 3>& nbr, int t) {
   return -1;
 }
 
-// The angle at `apex` of the triangle (apex, p, q).
-double angleAt(Vec2 apex, Vec2 p, Vec2 q) {
-  const Vec2 u = p - apex, v = q - apex;
-  return std::atan2(std::abs(cross(u, v)), dot(u, v));
+// Whether d lies inside the circumcircle of the counter-clockwise triangle (a, b, c), clearly: the
+// opposite angles at c and d of edge ab sum to more than π. The in-circle determinant about d, against
+// a threshold relative to the terms' size (a cocircular square is left alone, not flipped back and
+// forth by rounding).
+bool insideCircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const Vec2 ad = a - d, bd = b - d, cd = c - d;
+  const double la = dot(ad, ad), lb = dot(bd, bd), lc = dot(cd, cd);
+  const double det = la * cross(bd, cd) + lb * cross(cd, ad) + lc * cross(ad, bd);
+  const double size = la * std::abs(cross(bd, cd)) + lb * std::abs(cross(cd, ad)) + lc * std::abs(cross(ad, bd));
+  return det > 1e-9 * size;
 }
 
-// Flips the edges inside subdomains that are not locally Delaunay (opposite angles summing to more
-// than π), until none is left or `rounds` sweeps have run. Returns the number of flips.
-int flipEdges(Mesh& mesh, int rounds) {
-  auto nbr = triangleNeighbours(mesh);
+int flipEdges(Mesh& mesh, std::vector<std::array<int, 3>>& nbr, int rounds) {
   auto& tris = mesh.triangles;
   int flips = 0;
   for (int round = 0; round < rounds; ++round) {
@@ -69,7 +72,7 @@ int flipEdges(Mesh& mesh, int rounds) {
         const int m = sideOf(nbr[u], t);
         const int d = tris[u][(m + 2) % 3];
         const Vec2 pa = mesh.nodes[a], pb = mesh.nodes[b], pc = mesh.nodes[c], pd = mesh.nodes[d];
-        if (angleAt(pc, pa, pb) + angleAt(pd, pb, pa) <= kPi + 1e-9) continue;
+        if (!insideCircle(pa, pb, pc, pd)) continue;
         if (!(cross(pd - pa, pc - pa) > 0) || !(cross(pb - pd, pc - pd) > 0)) continue;  // not convex
         const int n_ad = nbr[u][(m + 1) % 3], n_db = nbr[u][(m + 2) % 3];
         const int n_bc = nbr[t][(k + 1) % 3], n_ca = nbr[t][(k + 2) % 3];
@@ -173,11 +176,14 @@ void laplacian(Mesh& mesh, NodeMotion& motion, const EdgeCurve& curve) {
 }  // namespace
 
 void improveMesh(Mesh& mesh, NodeMotion& motion, int passes, const EdgeCurve& curve) {
+  if (passes <= 0) return;
+  // Flips keep the neighbours up to date and smoothing moves no edge: found once.
+  auto nbr = triangleNeighbours(mesh);
   for (int pass = 0; pass < passes; ++pass) {
-    flipEdges(mesh, 8);
+    flipEdges(mesh, nbr, 8);
     laplacian(mesh, motion, curve);
   }
-  if (passes > 0) flipEdges(mesh, 8);
+  flipEdges(mesh, nbr, 8);
 }
 
 }  // namespace matmesh::detail
