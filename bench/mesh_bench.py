@@ -107,6 +107,8 @@ def run_measured(cmd, stdout_path, stderr_path, timeout_s):
         proc.returncode = os.waitstatus_to_exitcode(status)  # reaped here, not by Popen
     if timed_out.is_set():
         return "timeout", wall, usage.ru_maxrss / 1024.0
+    if proc.returncode < 0:
+        return "crash (signal %d)" % -proc.returncode, wall, usage.ru_maxrss / 1024.0
     if proc.returncode != 0:
         return "error", wall, usage.ru_maxrss / 1024.0
     return "ok", wall, usage.ru_maxrss / 1024.0
@@ -172,7 +174,7 @@ class Runner:
                     r["status"], r["message"] = "error", "no triangles"
             except (OSError, ValueError, KeyError) as e:
                 r["status"], r["message"] = "error", "unreadable figures: %s" % e
-        elif status == "error":
+        elif status != "timeout":
             r["message"] = tail(tag + ".err")
         if os.path.exists(tag + ".msh") and not self.args.keep_meshes:
             os.remove(tag + ".msh")  # a 1e7-triangle .msh is a gigabyte
@@ -482,7 +484,7 @@ def main():
         skip = {m: gave_up[(family, m)] for m in case["meshers"] if (family, m) in gave_up}
         cells = measure(runner, case, os.path.join(work, case["input"] + ".poly"), skip)
         for m, c in cells.items():
-            if c["status"] in ("timeout", "error") and (family, m) not in gave_up:
+            if c["status"] not in ("ok", "skipped") and (family, m) not in gave_up:
                 gave_up[(family, m)] = "%s on %s %s" % (c["status"], case["input"], case["size"])
         case["cells"] = cells
         case["summary"] = {m: summarize(c) for m, c in cells.items()}
