@@ -171,6 +171,10 @@ class StripMesher {
   // angle (4.2.4, Fig. 17). Columns may share their bottom (reflex vertex) or top (arc centre) node.
   void strip(const Column& l, const Column& r, int subdomain, int element) {
     const bool shared_bottom = l.front() == r.front(), shared_top = l.back() == r.back();
+    // Columns that meet at both ends, or a single node on a column that starts or ends there, bound
+    // nothing: no triangle (were a strip lost so, the mesh's own check would say so).
+    if ((shared_bottom && shared_top) || ((shared_bottom || shared_top) && (l.size() < 2 || r.size() < 2)))
+      return;
     size_t i = 0, j = 0;
     if (shared_bottom) {
       triangle(l[0], r[1], l[1], subdomain, element);
@@ -180,9 +184,14 @@ class StripMesher {
     while (i < p || j < q) {
       bool right = i == p;
       if (i < p && j < q) {
+        // Of the two, never an inverted one when the other is not (a strip bent by a curved far side).
+        const auto ccw = [&](int a, int b, int c) {
+          return cross(mesh_.nodes[b] - mesh_.nodes[a], mesh_.nodes[c] - mesh_.nodes[a]) > 0;
+        };
+        const bool ok_r = ccw(l[i], r[j], r[j + 1]), ok_l = ccw(l[i], r[j], l[i + 1]);
         const double up_r = maxAngleOf(mesh_, l[i], r[j], r[j + 1]);
         const double up_l = maxAngleOf(mesh_, l[i], r[j], l[i + 1]);
-        right = up_r < up_l;
+        right = ok_r != ok_l ? ok_r : up_r < up_l;
       }
       if (right) {
         triangle(l[i], r[j], r[j + 1], subdomain, element);
@@ -192,8 +201,7 @@ class StripMesher {
         ++i;
       }
     }
-    if (shared_top && !(shared_bottom && p == 0 && q == 0))
-      triangle(l[p], r[q], l.back(), subdomain, element);
+    if (shared_top) triangle(l[p], r[q], l.back(), subdomain, element);
   }
 
   // Interior column from `bottom` to `top` with `count` nodes graded from spacing hb to ht.
