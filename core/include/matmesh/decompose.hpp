@@ -16,6 +16,7 @@
 #include <array>
 #include <matmesh/mat.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace matmesh {
@@ -125,6 +126,10 @@ struct Decomposition {
 /// the processing rules (4.2.2). O(n) in the size of the axis. On an inconsistency the result carries
 /// `error` instead of a wrong decomposition.
 Decomposition decompose(const MedialAxis& axis, const DecomposeParams& params = {});
+
+/// The edges around a subdomain, counter-clockwise from foot a (boundary, rib_b, far side, rib_a), each
+/// with whether it is walked from v0 to v1.
+std::vector<std::pair<int, bool>> subdomainEdges(const Subdomain& s);
 
 /// Point of a decomposition edge at u in [0, 1] from v0 to v1 (curve parameter linear in u; exact on
 /// elements and branches).

@@ -70,6 +70,15 @@ double detail::domainArea(const MedialAxis& axis) {
   return a;
 }
 
+std::vector<std::pair<int, bool>> subdomainEdges(const Subdomain& s) {
+  std::vector<std::pair<int, bool>> out;
+  for (int e : s.boundary) out.push_back({e, true});
+  if (s.rib_b >= 0) out.push_back({s.rib_b, false});
+  for (int f : s.far) out.push_back(f >= 0 ? std::pair{f, true} : std::pair{~f, false});
+  if (s.rib_a >= 0) out.push_back({s.rib_a, true});
+  return out;
+}
+
 std::vector<std::string> checkDecomposition(const MedialAxis& axis, const Decomposition& d) {
   std::vector<std::string> problems;
   auto report = [&](auto&&... parts) {
@@ -91,12 +100,7 @@ std::vector<std::string> checkDecomposition(const MedialAxis& axis, const Decomp
   double total = 0.0;
   for (int s = 0; s < ns; ++s) {
     const Subdomain& sd = d.subdomains[s];
-    // (edge, forward) around the cycle, counter-clockwise.
-    std::vector<std::pair<int, bool>> sides;
-    for (int e : sd.boundary) sides.push_back({e, true});
-    if (sd.rib_b >= 0) sides.push_back({sd.rib_b, false});
-    for (int f : sd.far) sides.push_back(f >= 0 ? std::pair{f, true} : std::pair{~f, false});
-    if (sd.rib_a >= 0) sides.push_back({sd.rib_a, true});
+    const std::vector<std::pair<int, bool>> sides = subdomainEdges(sd);
     if (sd.sides != 3 && sd.sides != 4) report("subdomain ", s, ": ", sd.sides, " sides");
     double area = 0.0;
     for (size_t k = 0; k < sides.size(); ++k) {

@@ -30,13 +30,9 @@ CoarseMesh coarseMesh(const MedialAxis& axis, const Decomposition& d) {
   };
   for (int s = 0; s < static_cast<int>(d.subdomains.size()); ++s) {
     const Subdomain& sd = d.subdomains[s];
-    // The sides counter-clockwise as (edge, forward); a second-order side is one edge, so a subdomain
-    // whose far side a rule made of several edges is reported rather than written wrongly.
-    std::vector<std::pair<int, bool>> sides;
-    for (int e : sd.boundary) sides.push_back({e, true});
-    if (sd.rib_b >= 0) sides.push_back({sd.rib_b, false});
-    for (int f : sd.far) sides.push_back(f >= 0 ? std::pair{f, true} : std::pair{~f, false});
-    if (sd.rib_a >= 0) sides.push_back({sd.rib_a, true});
+    // A second-order side is one edge, so a subdomain whose far side a rule made of several edges is
+    // reported rather than written wrongly.
+    const std::vector<std::pair<int, bool>> sides = subdomainEdges(sd);
     if (sides.size() != 3 && sides.size() != 4) {
       m = CoarseMesh{};
       m.error = "subdomain " + std::to_string(s) + " has " + std::to_string(sides.size()) +
