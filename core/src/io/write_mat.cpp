@@ -4,6 +4,8 @@
 #include <matmesh/mat_io.hpp>
 #include <matmesh/mat_sample.hpp>
 
+#include "svg_picture.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -18,6 +20,10 @@
 
 namespace matmesh::io {
 namespace {
+
+using svg::escapeXml;
+using svg::Frame;
+using svg::num;
 
 using nlohmann::json;
 
@@ -66,37 +72,8 @@ json shifted(const Ids& ids, int offset) {
 
 // ---- SVG ----
 
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 10);
-  return std::string(buf.data(), r.ptr);
-}
 
-// From the shape to the picture: y flipped (SVG's points down) so the picture looks like the input, and
-// scaled so that the diagonal is 1000 units; renderers place text badly at font sizes far below 1.
-struct Frame {
-  Vec2 min;
-  double max_y = 0.0, scale = 1.0, pad = 0.0;
-  Vec2 map(Vec2 p) const { return {(p.x - min.x) * scale + pad, (max_y - p.y) * scale + pad}; }
-  std::string xy(Vec2 p) const {
-    const Vec2 q = map(p);
-    return num(q.x) + "," + num(q.y);
-  }
-};
 
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 using Rgb = std::array<double, 3>;  // components in [0, 1]
 

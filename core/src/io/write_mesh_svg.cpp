@@ -5,6 +5,7 @@
 // is flipped so that the picture looks like the input, and lengths are relative to a diagonal of 1000
 // units; coordinates have 10 significant digits, ample for a picture.
 #include "mesh_file.hpp"
+#include "svg_picture.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,44 +16,12 @@
 namespace matmesh::io {
 namespace {
 
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 10);
-  return std::string(buf.data(), r.ptr);
-}
+using svg::escapeXml;
+using svg::Frame;
+using svg::num;
 
-struct Frame {
-  Vec2 min;
-  double max_y = 0.0, scale = 1.0, pad = 0.0;
-  Vec2 map(Vec2 p) const { return {(p.x - min.x) * scale + pad, (max_y - p.y) * scale + pad}; }
-  std::string xy(Vec2 p) const {
-    const Vec2 q = map(p);
-    return num(q.x) + "," + num(q.y);
-  }
-};
 
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  for (char c : oneLine(s)) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+
 
 // Quality q in [0, 1] as a colour: red (bad), yellow (0.5), green (good), after ColorBrewer's RdYlGn.
 std::string qualityColour(double q) {
@@ -114,7 +83,7 @@ std::string meshSvg(const MeshFile& f, const std::string& title) {
   s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + num(width) + " " + num(height) +
        "\" width=\"" + num(width * px) + "\" height=\"" + num(height * px) + "\">\n";
-  s += "<title>" + escapeXml(title) + "</title>\n";
+  s += "<title>" + escapeXml(oneLine(title)) + "</title>\n";
   s += "<rect width=\"" + num(width) + "\" height=\"" + num(height) + "\" fill=\"#ffffff\"/>\n";
   s += "<defs>\n<linearGradient id=\"quality-ramp\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">";
   for (int k = 0; k <= 8; ++k)
@@ -147,7 +116,7 @@ std::string meshSvg(const MeshFile& f, const std::string& title) {
   double ly = frame.pad;
   auto text = [&](double x, double y, const std::string& t) {
     return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" font-size=\"" + num(font) +
-           "\" font-family=\"sans-serif\" dominant-baseline=\"middle\">" + escapeXml(t) + "</text>\n";
+           "\" font-family=\"sans-serif\" dominant-baseline=\"middle\">" + escapeXml(oneLine(t)) + "</text>\n";
   };
   char stats[2][64];
   std::snprintf(stats[0], sizeof stats[0], "least %.3f", f.cells.empty() ? 0.0 : least);
