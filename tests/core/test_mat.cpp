@@ -1,22 +1,14 @@
 // The medial axis transform (mat.hpp) on shapes whose axis is known in closed form.
-#include <matmesh/mat.hpp>
-
-#include "test_util.hpp"
-
 #include <doctest/doctest.h>
 
+#include <matmesh/mat.hpp>
 #include <sstream>
+
+#include "test_util.hpp"
 
 using namespace matmesh;
 
 namespace {
-
-std::string problems(const MedialAxis& m) {
-  std::ostringstream os;
-  os << m.error;
-  for (const auto& p : checkMedialAxis(m)) os << "\n" << p;
-  return os.str();
-}
 
 int count(const MedialAxis& m, BranchPoint::Kind k) {
   int n = 0;
@@ -36,7 +28,7 @@ TEST_CASE("mat: a square has four corner branches meeting in one final point at 
   Shape s{test::rectangle({0, 0}, {2, 2}), {}};
   const MedialAxis m = computeMedialAxis(s, {.threshold_angle_deg = 180});
   INFO(m);
-  REQUIRE(problems(m) == "");
+  REQUIRE(test::axisProblems(m) == "");
   CHECK(count(m, BranchPoint::Kind::Final) == 1);
   CHECK(count(m, BranchPoint::Kind::ConvexVertex) == 4);
   CHECK(medialBranches(m) == 4);
@@ -52,13 +44,13 @@ TEST_CASE("mat: a random star scaled by 2^-30 to 2^30 has the same axis, scaled"
   std::vector<Vec2> p = test::randomStar(rng, 200, {0, 0}, 0.3, 1.0);
   for (auto& v : p) v = Vec2{std::round(v.x * 1e6), std::round(v.y * 1e6)};
   const MedialAxis ref = computeMedialAxis(Shape{test::polygon(p), {}});
-  REQUIRE(problems(ref) == "");
+  REQUIRE(test::axisProblems(ref) == "");
   for (int e = -30; e <= 30; e += 6) {
     std::vector<Vec2> q = p;
     for (auto& v : q) v = std::ldexp(1.0, e) * v;
     const MedialAxis m = computeMedialAxis(Shape{test::polygon(q), {}});
     INFO("scale 2^" << e);
-    REQUIRE(problems(m) == "");
+    REQUIRE(test::axisProblems(m) == "");
     REQUIRE(m.branch_points.size() == ref.branch_points.size());
     for (size_t i = 0; i < m.branch_points.size(); ++i) {
       CHECK(distance(m.branch_points[i].position, std::ldexp(1.0, e) * ref.branch_points[i].position) <=
@@ -76,7 +68,7 @@ TEST_CASE("mat: a shape and its normalised form have the same axis, element for 
   Shape normal{outer, {}};
   for (const Loop& h : holes) normal.holes.push_back(h.signedArea() > 0 ? h.reversed() : h);
   const MedialAxis expected = computeMedialAxis(normal);
-  REQUIRE(problems(expected).empty());
+  REQUIRE(test::axisProblems(expected).empty());
   for (int flips = 1; flips < 16; ++flips) {
     Shape s = normal;
     if (flips & 1) s.outer = s.outer.reversed();
@@ -95,7 +87,7 @@ TEST_CASE("mat: checkMedialAxis reports a damaged axis") {
   Loop hole = test::rectangle({1, 1}, {2, 2});
   Shape s{test::rectangle({0, 0}, {3, 3}), {hole}};
   const MedialAxis good = computeMedialAxis(s, {.threshold_angle_deg = 180});
-  REQUIRE(problems(good) == "");
+  REQUIRE(test::axisProblems(good) == "");
   auto reports = [](const MedialAxis& m, const std::string& what) {
     for (const auto& p : checkMedialAxis(m)) {
       if (p.find(what) != std::string::npos) return true;
@@ -117,7 +109,8 @@ TEST_CASE("mat: checkMedialAxis reports a damaged axis") {
     int k = 0;
     while (m.branches[k].start == at || m.branches[k].end == at) ++k;
     m.branch_points[at].branches.push_back(k);
-    CHECK(reports(m, "branch point " + std::to_string(at) + ": branch " + std::to_string(k) + " does not end here"));
+    CHECK(reports(
+        m, "branch point " + std::to_string(at) + ": branch " + std::to_string(k) + " does not end here"));
   }
   {
     MedialAxis m = good;
@@ -144,7 +137,7 @@ TEST_CASE("mat: checkMedialAxis reports a damaged axis") {
 TEST_CASE("mat: a regular 40-gon's axis meets in one point of all 40 sides") {
   const Shape s{test::regularPolygon({0.5, -1}, 2, 40, 0.1), {}};
   const MedialAxis m = computeMedialAxis(s, {.threshold_angle_deg = 180});
-  REQUIRE(problems(m) == "");
+  REQUIRE(test::axisProblems(m) == "");
   int centre = -1;
   for (size_t i = 0; i < m.branch_points.size(); ++i) {
     if (m.branch_points[i].kind == BranchPoint::Kind::Final) centre = static_cast<int>(i);

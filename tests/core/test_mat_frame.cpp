@@ -15,13 +15,6 @@ using namespace matmesh;
 
 namespace {
 
-std::string problems(const MedialAxis& m) {
-  std::ostringstream os;
-  os << m.error;
-  for (const auto& p : checkMedialAxis(m)) os << "\n" << p;
-  return os.str();
-}
-
 // "" or where the branches' radius function differs from the distance to the boundary (brute force)
 // by more than 1e-7 of the diagonal.
 std::string radiusAgainstBoundary(const Shape& shape, const MedialAxis& m) {
@@ -143,15 +136,10 @@ Shape randomShape(std::mt19937& rng) {
     }
     return l;
   };
-  std::uniform_int_distribution<int> n_outer(5, 16), n_hole(3, 8), n_holes(0, 3), cell(0, 8);
+  std::uniform_int_distribution<int> n_outer(5, 16), n_hole(3, 8), n_holes(0, 3);
   Shape s;
   s.outer = loop(test::randomStar(rng, n_outer(rng), {0, 0}, 0.7, 1.0), 0.4);
-  std::vector<int> cells;
-  const int holes = n_holes(rng);
-  while (static_cast<int>(cells.size()) < holes) {
-    const int c = cell(rng);
-    if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
-  }
+  const std::vector<int> cells = test::distinctCells(rng, n_holes(rng));
   for (int c : cells) {
     const Vec2 centre = snap({0.3 * (c % 3 - 1), 0.3 * (c / 3 - 1)});
     if (unit(rng) < 0.3) {
@@ -179,7 +167,7 @@ TEST_CASE("mat frame: the survey's shapes far from the origin are traced and agr
     const Box box = shape.boundingBox();
     REQUIRE(norm(box.min) > 1e3 * box.diagonal());
     const MedialAxis m = computeMedialAxis(shape);
-    REQUIRE(problems(m) == "");
+    REQUIRE(test::axisProblems(m) == "");
     CHECK(radiusAgainstBoundary(shape, m) == "");
     const double unit = std::exp2(std::ceil(std::log2(box.diagonal())) + 1);
     const Vec2 home{-unit * std::round(box.min.x / unit), -unit * std::round(box.min.y / unit)};
@@ -218,7 +206,7 @@ TEST_CASE("mat frame: random shapes with holes and arcs moved and scaled have th
       const MatParams params{.threshold_angle_deg = ta};
       const MedialAxis ref = computeMedialAxis(shape, params);
       INFO("seed " << seed << " threshold angle " << ta);
-      REQUIRE(problems(ref) == "");
+      REQUIRE(test::axisProblems(ref) == "");
       std::uniform_real_distribution<double> exponent(-6, 6), move(-1e6, 1e6);
       std::uniform_int_distribution<int> power(-20, 20);
       for (int t = 0; t < 3; ++t) {

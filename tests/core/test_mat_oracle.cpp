@@ -2,17 +2,16 @@
 // same integer segments, kept to the interior, without its secondary edges (the normals at vertices,
 // which the paper calls Voronoi edges), clustered where it has coincident vertices. At TA = 180° both
 // must have the same MA vertices (within 1e-7 of the bounding-box diagonal) and the same branch graph.
-#include <matmesh/mat.hpp>
-#include <matmesh/validate.hpp>
-
-#include "test_util.hpp"
-
-#include <boost/polygon/voronoi.hpp>
 #include <doctest/doctest.h>
 
+#include <boost/polygon/voronoi.hpp>
 #include <map>
+#include <matmesh/mat.hpp>
+#include <matmesh/validate.hpp>
 #include <set>
 #include <sstream>
+
+#include "test_util.hpp"
 
 using namespace matmesh;
 namespace bp = boost::polygon;
@@ -26,10 +25,12 @@ struct ISeg {
 }  // namespace
 
 namespace boost::polygon {
-template <> struct geometry_concept<ISeg> {
+template <>
+struct geometry_concept<ISeg> {
   typedef segment_concept type;
 };
-template <> struct segment_traits<ISeg> {
+template <>
+struct segment_traits<ISeg> {
   typedef long long coordinate_type;
   typedef point_data<long long> point_type;
   static point_type get(const ISeg& s, direction_1d d) { return d.to_int() ? s.p1 : s.p0; }
@@ -115,7 +116,8 @@ std::string compareWithBoost(const IPoly& poly) {
     const Vec2 pa = m.branch_points[br.start].position, pb = m.branch_points[end].position;
     const int ia = boost_pts.nearest(pa), ib = boost_pts.nearest(pb);
     if (ia < 0 || ib < 0) {
-      os << "our vertex (" << (ia < 0 ? pa.x : pb.x) << ", " << (ia < 0 ? pa.y : pb.y) << ") is not Boost's\n";
+      os << "our vertex (" << (ia < 0 ? pa.x : pb.x) << ", " << (ia < 0 ? pa.y : pb.y)
+         << ") is not Boost's\n";
       continue;
     }
     our_pts.insert(ia);
@@ -151,7 +153,9 @@ std::vector<Vec2> snapped(const std::vector<Vec2>& p, double scale) {
   return out;
 }
 
-std::vector<Vec2> rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+std::vector<Vec2> rect(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 
 }  // namespace
 
@@ -255,7 +259,8 @@ TEST_CASE("mat oracle: jittered grids of square holes are traced at every seed")
     for (int i = 0; i < g; ++i) {
       for (int j = 0; j < g; ++j) {
         const double x = (i + 0.25) * cell, y = (j + 0.25) * cell;
-        plate.push_back({jittered(x, y), jittered(x, y + side), jittered(x + side, y + side), jittered(x + side, y)});
+        plate.push_back(
+            {jittered(x, y), jittered(x, y + side), jittered(x + side, y + side), jittered(x + side, y)});
       }
     }
     const Shape shape = toShape(plate);
@@ -288,7 +293,8 @@ TEST_CASE("mat oracle: nearly exact grids of square holes are traced at the firs
         for (int i = 0; i < g; ++i) {
           for (int j = 0; j < g; ++j) {
             const double x = (i + 0.25) * cell, y = (j + 0.25) * cell;
-            s.holes.push_back(test::polygon({moved(x, y), moved(x, y + side), moved(x + side, y + side), moved(x + side, y)}));
+            s.holes.push_back(test::polygon(
+                {moved(x, y), moved(x, y + side), moved(x + side, y + side), moved(x + side, y)}));
           }
         }
         REQUIRE(!hasErrors(validate(s)));
@@ -314,20 +320,48 @@ TEST_CASE("mat oracle: nearly coincident vertices among hexagon holes of the 10^
   // failed at two tolerances ("branch points of elements that do not fit together").
   const double w = 1073741760;
   const IPoly plate{{{0, 0}, {w, 0}, {w, w}, {0, w}},
-                    {{664994948, 886168888}, {665211776, 885408042}, {664414933, 884881388},
-                     {663934944, 885490812}, {663919457, 886067516}, {664380596, 886542499}},
-                    {{667630480, 885183101}, {667037526, 884840890}, {666439603, 884979660},
-                     {666210170, 885835546}, {667069454, 886177630}, {667733088, 885831250}},
-                    {{667145353, 887437910}, {666209315, 887739572}, {666123202, 888353372},
-                     {666810445, 888895056}, {667260229, 889011129}, {667759163, 888213040}},
-                    {{666272593, 890424618}, {666638142, 891042383}, {667397311, 891472570},
-                     {667821686, 890775478}, {667588993, 890193411}, {667044070, 890082961}},
-                    {{669448476, 885932915}, {670346603, 885979144}, {670469363, 885445342},
-                     {669950477, 884815982}, {669244516, 884581369}, {668932250, 885553498}},
-                    {{669122999, 887833096}, {669281519, 888704467}, {669932132, 888660113},
-                     {670441742, 888316269}, {670494154, 887744317}, {669713645, 887261489}},
-                    {{670234308, 891047491}, {670296317, 890149088}, {669385372, 889912376},
-                     {668708482, 890311045}, {668844425, 890906783}, {669407827, 891172173}}};
+                    {{664994948, 886168888},
+                     {665211776, 885408042},
+                     {664414933, 884881388},
+                     {663934944, 885490812},
+                     {663919457, 886067516},
+                     {664380596, 886542499}},
+                    {{667630480, 885183101},
+                     {667037526, 884840890},
+                     {666439603, 884979660},
+                     {666210170, 885835546},
+                     {667069454, 886177630},
+                     {667733088, 885831250}},
+                    {{667145353, 887437910},
+                     {666209315, 887739572},
+                     {666123202, 888353372},
+                     {666810445, 888895056},
+                     {667260229, 889011129},
+                     {667759163, 888213040}},
+                    {{666272593, 890424618},
+                     {666638142, 891042383},
+                     {667397311, 891472570},
+                     {667821686, 890775478},
+                     {667588993, 890193411},
+                     {667044070, 890082961}},
+                    {{669448476, 885932915},
+                     {670346603, 885979144},
+                     {670469363, 885445342},
+                     {669950477, 884815982},
+                     {669244516, 884581369},
+                     {668932250, 885553498}},
+                    {{669122999, 887833096},
+                     {669281519, 888704467},
+                     {669932132, 888660113},
+                     {670441742, 888316269},
+                     {670494154, 887744317},
+                     {669713645, 887261489}},
+                    {{670234308, 891047491},
+                     {670296317, 890149088},
+                     {669385372, 889912376},
+                     {668708482, 890311045},
+                     {668844425, 890906783},
+                     {669407827, 891172173}}};
   CHECK(compareWithBoost(plate) == "");
   const Shape shape = toShape(plate);
   const MedialAxis m = computeMedialAxis(shape, {.threshold_angle_deg = 180});
@@ -368,14 +402,9 @@ TEST_CASE("mat oracle: 1,000 random polygons with holes agree with Boost.Polygon
   std::mt19937 rng(seed);
   int compared = 0, failed = 0;
   for (int trial = 0; trial < 1000; ++trial) {
-    std::uniform_int_distribution<int> n_outer(4, 40), n_hole(3, 12), n_holes(0, 4), cell(0, 8);
+    std::uniform_int_distribution<int> n_outer(4, 40), n_hole(3, 12), n_holes(0, 4);
     IPoly poly{snapped(test::randomStar(rng, n_outer(rng), {0, 0}, 0.8, 1.0), 1e6)};
-    std::vector<int> cells;
-    const int holes = n_holes(rng);
-    while (static_cast<int>(cells.size()) < holes) {
-      const int c = cell(rng);
-      if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
-    }
+    const std::vector<int> cells = test::distinctCells(rng, n_holes(rng));
     for (int c : cells) {
       const Vec2 centre{0.33 * (c % 3 - 1), 0.33 * (c / 3 - 1)};
       auto hole = snapped(test::randomStar(rng, n_hole(rng), centre, 0.05, 0.15), 1e6);

@@ -1,14 +1,15 @@
 // Small builders shared by the core tests.
 #pragma once
 
+#include <algorithm>
+#include <limits>
 #include <matmesh/curves.hpp>
+#include <matmesh/mat.hpp>
 #include <matmesh/pipeline.hpp>
 #include <matmesh/shape.hpp>
 #include <matmesh/validate.hpp>
-
-#include <limits>
-
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,8 @@ inline Loop circle(Vec2 c, double r, bool ccw = true) { return Loop{{Arc::circle
 
 inline Loop regularPolygon(Vec2 c, double r, int n, double phase = 0) {
   std::vector<Vec2> p;
-  for (int i = 0; i < n; ++i) p.push_back(c + r * Vec2{std::cos(phase + 2 * kPi * i / n), std::sin(phase + 2 * kPi * i / n)});
+  for (int i = 0; i < n; ++i)
+    p.push_back(c + r * Vec2{std::cos(phase + 2 * kPi * i / n), std::sin(phase + 2 * kPi * i / n)});
   return polygon(p);
 }
 
@@ -61,6 +63,25 @@ inline pipeline::Result prepareFile(const std::string& path) {
   pipeline::Params params;
   params.until = pipeline::Stage::Prepare;
   return pipeline::run({path}, params);
+}
+
+/// An axis's error and every problem checkMedialAxis finds, one per line ("" when there are none).
+inline std::string axisProblems(const MedialAxis& m) {
+  std::ostringstream os;
+  os << m.error;
+  for (const auto& p : checkMedialAxis(m)) os << "\n" << p;
+  return os.str();
+}
+
+/// `count` distinct cells of a 3 × 3 grid (0..8), drawn at random: where the random shapes put holes.
+inline std::vector<int> distinctCells(std::mt19937& rng, int count) {
+  std::uniform_int_distribution<int> cell(0, 8);
+  std::vector<int> cells;
+  while (static_cast<int>(cells.size()) < count) {
+    const int c = cell(rng);
+    if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+  }
+  return cells;
 }
 
 /// The first error validate finds in s, or "".
