@@ -8,7 +8,9 @@
 // defines its own (the limit along the branch), and the sector between two of them is a three-sided
 // subdomain whose far side shrinks to the centre.
 //
-// The processing rules of 4.2.2 then reshape badly shaped subdomains (rules.cpp).
+// Elements joined at artificial joints (a curve approximated by arcs, a circle drawn as a polygon) are
+// decomposed together as one chain: the Voronoi edges at those joints lie inside the chain's regions.
+// The processing rules of 4.2.1 and 4.2.2 then merge badly shaped pieces (rules.cpp).
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -1,14 +1,14 @@
-// Processing of badly shaped subdomains inside one Voronoi region (Gursoy & Patrikalakis 1992, 4.2.1:
-// "If a potential three-sided subdomain is very narrow, (i.e., with a small acute angle), this subdomain
-// is not generated and the adjacent four-sided subdomain is merged with this three-sided subdomain", and
-// 4.2.2: a short MA branch, of length below R times the largest radius on it, is merged with its
-// neighbour). Merging two consecutive pieces of a region drops the rib between them: the merged piece
-// faces a far side of several edges, which the mesh maps onto the element just as one (every point of a
-// Voronoi region projects onto its element inside the region, so the strips stay inside it).
+// Processing of badly shaped subdomains inside one chain's Voronoi regions (Gursoy & Patrikalakis
+// 1992, 4.2.1: "If a potential three-sided subdomain is very narrow, (i.e., with a small acute angle), this
+// subdomain is not generated and the adjacent four-sided subdomain is merged with this three-sided
+// subdomain", and 4.2.2: a short MA branch, of length below R times the largest radius on it, is merged with
+// its neighbour; Figs. 10 and 11: narrow regions of short elements and of reflex vertices). Merging two
+// consecutive pieces drops the rib between them (kept as an inner column): the merged piece faces a far
+// side of several edges, which the mesh maps onto the boundary just as one (every point of a Voronoi
+// region projects onto its element inside the region, so the strips stay inside it).
 #include <algorithm>
 #include <cmath>
 
-#include "element_param.hpp"
 #include "piece.hpp"
 
 namespace matmesh::detail {

@@ -53,9 +53,9 @@ MeshQuality meshQuality(const Mesh& mesh) {
     }
     const double rr = radiusRatio(a, b, c);
     sum += rr;
-    if (rr < q.min_radius_ratio || q.worst_triangle < 0) {
-      q.min_radius_ratio = std::min(q.min_radius_ratio, rr);
-      if (rr <= q.min_radius_ratio) q.worst_triangle = static_cast<int>(t);
+    if (q.worst_triangle < 0 || rr < q.min_radius_ratio) {
+      q.min_radius_ratio = rr;
+      q.worst_triangle = static_cast<int>(t);
     }
     q.radius_ratio_histogram[std::min(9, static_cast<int>(rr * 10))]++;
     q.area += 0.5 * cross(b - a, c - a);
