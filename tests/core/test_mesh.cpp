@@ -90,7 +90,7 @@ TEST_CASE("mesh: every shipped sample meshes into a valid conforming mesh") {
 TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming meshes") {
   // splines_*.dxf once left a sliver hole: two branch points at one place (a branch of length zero)
   // gave two feet and two ribs there.
-  for (const char* folder : {"svg", "dxf"}) {
+  for (const char* folder : {"svg", "dxf", "mesh"}) {
     for (const auto& entry :
          std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
       const std::string ext = entry.path().extension().string();
@@ -140,6 +140,29 @@ TEST_CASE("mesh: parallel walls, an L, holes a hair apart") {
               {test::rectangle({0.5, 0.5}, {1.9, 1.5}), test::rectangle({1.9 + gap, 0.5}, {3.5, 1.5})}},
         {}, "holes " + std::to_string(gap) + " apart");
   }
+}
+
+TEST_CASE("mesh: a finely sampled smooth star (nearly flat joints, regions of tiny elements)") {
+  // The mesh bench's wavy star at 10⁴ vertices on its integer grid: every joint turns by well under a
+  // degree, so feet land a hair off vertices, branch points a hair apart give triangles of no boundary,
+  // and a long thin merged subdomain folds its strips (its far side bends more than straight columns
+  // can follow) and is cut into ears instead.
+  std::seed_seq seed{1u, 0u, 0x57a7u, 10000u};
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 10000;
+  const double step = 2 * kPi / n, grid = 1073741824.0, scale = grid / 2 / 1.3;
+  Loop loop;
+  std::vector<Vec2> points;
+  for (int i = 0; i < n; ++i) {
+    const double a = step * (i + 0.2 * u(rng));
+    const double r = 0.5 * (1 + 0.3 * std::cos(7 * a)) * (1 + 0.25 * step * u(rng));
+    points.push_back(Vec2{std::round(grid / 2 + scale * r * std::cos(a)),
+                          std::round(grid / 2 + scale * r * std::sin(a))} /
+                     grid);
+  }
+  for (int i = 0; i < n; ++i) loop.elements.push_back(Line{points[i], points[(i + 1) % n]});
+  meshAndCheck(Shape{loop, {}}, {}, "wavy star of 10^4 vertices");
 }
 
 TEST_CASE("mesh: seeded random stars with holes") {

@@ -137,7 +137,10 @@ class Builder {
     }
     const double u = footParam(e, p, dir);
     const double len = elementLength(e, 0.0, 1.0);
-    const double snap = this->snap();
+    // Relative to the rib as well: at a nearly flat joint the bisector leaves the vertex within an
+    // angle of the normal that no absolute length catches, and a foot a hair off the vertex would cut
+    // a sliver of the region that no subdomain holds.
+    const double snap = std::max(this->snap(), 1e-4 * distance(p, elementPoint(e, u)));
     if (u * len <= snap) return {0.0, pointVertex(first)};
     if ((1.0 - u) * len <= snap) return {1.0, pointVertex(last)};
     if (!make) return {u, -1};
@@ -343,6 +346,15 @@ class Builder {
     d_.subdomains.push_back(std::move(s));
   }
 
+  // Whether the branch from top_b to top_a, whose feet snapped to one vertex, still bounds a triangle
+  // over it (a nearly flat joint: its Voronoi edge and the rib of a branch point a hair away). However
+  // thin, it is then a piece with no boundary, as at a reflex vertex: were it dropped, the two ribs to
+  // the vertex would be two edges with a gap between them in the mesh.
+  bool triangleOver(int foot, int top_a, int top_b) const {
+    const Vec2 f = d_.vertices[foot].position;
+    return cross(d_.vertices[top_b].position - f, d_.vertices[top_a].position - f) > 0.0;
+  }
+
   // Whether half-edge `he` is the Voronoi edge at a joint inside the chain (between members i and i + 1,
   // at the end of member i): not a side of the chain's regions but inside them.
   bool jointEdge(const HalfEdge& he, const std::vector<int>& members) {
@@ -402,7 +414,8 @@ class Builder {
       previous_foot = a;
       if (top_a == top_b) continue;  // a branch of length zero
       const bool degenerate = reflex ? (top_a == a.vertex || top_b == b.vertex)
-                                     : (a.vertex == b.vertex || top_a == b.vertex || top_b == a.vertex);
+                                     : (top_a == b.vertex || top_b == a.vertex ||
+                                        (a.vertex == b.vertex && !triangleOver(a.vertex, top_a, top_b)));
       if (degenerate) continue;  // the branch is a rib (normal to the element at one of its ends)
       if (a.u > b.u) {
         d_ = fail("feet out of order in the Voronoi region of element " + std::to_string(ei) + " near (" +

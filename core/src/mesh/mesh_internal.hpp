@@ -2,6 +2,7 @@
 // the refinement, each working on a Mesh in place.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <matmesh/mesh.hpp>
 #include <vector>
@@ -50,6 +51,9 @@ void improveMesh(Mesh& mesh, NodeMotion& motion, int passes, const EdgeCurve& cu
 void refineMesh(const MedialAxis& axis, Mesh& mesh, NodeMotion& motion,
                 const std::vector<RefineTarget>& targets);
 
+/// Triangles (indices into `polygon`) of a simple counter-clockwise polygon by ear clipping, the ear of
+/// best radius ratio first; empty when no ear is left (the polygon is not simple). O(n²).
+std::vector<std::array<int, 3>> clipEars(const std::vector<Vec2>& polygon);
 /// Largest interior angle of a triangle, radians.
 double maxAngle(Vec2 a, Vec2 b, Vec2 c);
 

@@ -58,6 +58,7 @@ class StripMesher {
 
   Mesh run() {
     for (int s = 0; s < static_cast<int>(d_.subdomains.size()); ++s) meshSubdomain(s);
+    if (unused_) dropUnusedNodes();
     detail::improveMesh(mesh_, motion_, params_.smooth,
                         [this](int edge, double u) { return edgePoint(axis_, d_, d_.edges[edge], u); });
     if (!params_.refine.empty()) detail::refineMesh(axis_, mesh_, motion_, params_.refine);
@@ -73,6 +74,7 @@ class StripMesher {
   detail::NodeMotion motion_;
   std::vector<int> vertex_node_;
   std::vector<char> is_foot_;  // per node, grown as feet are made
+  bool unused_ = false;        // some nodes are in no triangle (clipSubdomain)
   // Nodes of a rib or far side from v0 to v1, with the spacing at each.
   struct EdgeNodes {
     std::vector<int> nodes;
@@ -232,6 +234,17 @@ class StripMesher {
       return std::min(j == 0 ? 0 : j - 1, edges.size() - 1);
     }
   };
+
+  // The bottom node at s on the chain: a foot made there, or the vertex at a joint or end within the
+  // tolerance (a foot on top of a vertex would be a second node at one place).
+  int footAt(const BoundaryChain& c, double s) {
+    for (size_t j = 0; j <= c.edges.size(); ++j) {
+      if (std::abs(s - c.start[j]) > d_.tolerance) continue;
+      const DecompositionEdge& e = d_.edges[c.edges[std::min(j, c.edges.size() - 1)]];
+      return vertexNode(j < c.edges.size() ? e.v0 : e.v1);
+    }
+    return addFoot(chainPoint(c, s));
+  }
 
   BoundaryChain boundaryChain(const Subdomain& sd) const {
     BoundaryChain c;
@@ -418,7 +431,7 @@ class StripMesher {
         if (to_corner_from) to_next = true;
         if (to_corner_to) to_next = false;
         const int ti = to_next ? top_to : top_from;
-        cols.push_back({s, addFoot(chainPoint(c, s)), tops[ti], ti, chainSpacing(c, s), top_spacing[ti]});
+        cols.push_back({s, footAt(c, s), tops[ti], ti, chainSpacing(c, s), top_spacing[ti]});
       }
     };
     for (size_t k = 0; k <= sorted.size(); ++k) {
@@ -451,7 +464,7 @@ class StripMesher {
           col.bottom = next_bottom;
           col.s = next_s;
         } else if (col.bottom < 0) {
-          col.bottom = addFoot(chainPoint(c, col.s));
+          col.bottom = footAt(c, col.s);
         }
       }
       col.hb = chainSpacing(c, col.s);
@@ -461,6 +474,79 @@ class StripMesher {
       last_top_index = col.top_index;
     }
     return cols;
+  }
+
+  // The columns by where their bottoms are along the boundary (crossing columns fold the strips).
+  static std::vector<size_t> alongBoundary(const std::vector<double>& bottom_s) {
+    std::vector<size_t> order(bottom_s.size());
+    for (size_t c = 0; c < order.size(); ++c) order[c] = c;
+    std::stable_sort(order.begin(), order.end(),
+                     [&bottom_s](size_t a, size_t b) { return bottom_s[a] < bottom_s[b]; });
+    return order;
+  }
+
+  bool folded(size_t first_triangle) const {
+    for (size_t t = first_triangle; t < mesh_.triangles.size(); ++t) {
+      const auto& [a, b, c] = mesh_.triangles[t];
+      if (cross(mesh_.nodes[b] - mesh_.nodes[a], mesh_.nodes[c] - mesh_.nodes[a]) <= 0) return true;
+    }
+    return false;
+  }
+
+  // Replaces the strips of subdomain s (its triangles from first_triangle on) by ear clipping of its
+  // boundary polygon: the bottoms of the columns, rib b up, the far side back, rib a down. The
+  // columns' interior nodes are left unused (dropped before the improvement passes).
+  void clipSubdomain(int s, size_t first_triangle, const std::vector<Column>& columns,
+                     const std::vector<double>& bottom_s, const std::vector<int>& tops) {
+    std::vector<int> ring;
+    auto push = [&ring](int node) {
+      if (ring.empty() || ring.back() != node) ring.push_back(node);
+    };
+    for (size_t c : alongBoundary(bottom_s)) push(columns[c].front());
+    for (int node : columns.back()) push(node);
+    for (auto it = tops.rbegin(); it != tops.rend(); ++it) push(*it);
+    for (auto it = columns.front().rbegin(); it != columns.front().rend(); ++it) push(*it);
+    while (ring.size() > 1 && ring.back() == ring.front()) ring.pop_back();
+    std::vector<Vec2> polygon;
+    for (int node : ring) polygon.push_back(mesh_.nodes[node]);
+    const std::vector<std::array<int, 3>> ears = detail::clipEars(polygon);
+    if (ears.empty()) return;  // not simple either: the mesh's own check reports the strips
+    for (size_t t = first_triangle; t < mesh_.triangles.size(); ++t)
+      for (int node : mesh_.triangles[t])
+        if (motion_.freedom[node] == NodeFreedom::Free) unused_ = true;
+    mesh_.triangles.resize(first_triangle);
+    mesh_.triangle_subdomain.resize(first_triangle);
+    mesh_.triangle_element.resize(first_triangle);
+    for (const auto& [a, b, c] : ears) triangle(ring[a], ring[b], ring[c], s, d_.subdomains[s].element);
+  }
+
+  // Drops the nodes no triangle uses (a clipped subdomain's column nodes), renumbering the rest.
+  void dropUnusedNodes() {
+    std::vector<int> renumber(mesh_.nodes.size(), -1);
+    for (const auto& t : mesh_.triangles)
+      for (int node : t) renumber[node] = 0;
+    int kept = 0;
+    for (size_t i = 0; i < renumber.size(); ++i) {
+      if (renumber[i] < 0) continue;
+      renumber[i] = kept;
+      mesh_.nodes[kept] = mesh_.nodes[i];
+      motion_.freedom[kept] = motion_.freedom[i];
+      motion_.slide[kept] = motion_.slide[i];
+      ++kept;
+    }
+    mesh_.nodes.resize(kept);
+    motion_.freedom.resize(kept);
+    motion_.slide.resize(kept);
+    for (auto& t : mesh_.triangles)
+      for (int& node : t) node = renumber[node];
+    for (auto& e : mesh_.boundary) {
+      e.a = renumber[e.a];
+      e.b = renumber[e.b];
+    }
+    for (Slide& sl : motion_.slide) {
+      if (sl.prev >= 0) sl.prev = renumber[sl.prev];
+      if (sl.next >= 0) sl.next = renumber[sl.next];
+    }
   }
 
   void meshSubdomain(int s) {
@@ -519,12 +605,14 @@ class StripMesher {
       if (reflex) return sd.element;
       return d_.edges[chain.edges[chain.edgeAt(0.5 * (s0 + s1))]].element;
     };
+    const size_t first_triangle = mesh_.triangles.size();
     for (size_t c = 0; c + 1 < columns.size(); ++c)
       strip(columns[c], columns[c + 1], s, elementUnder(bottom_s[c], bottom_s[c + 1]));
+    if (folded(first_triangle)) clipSubdomain(s, first_triangle, columns, bottom_s, tops);
     if (reflex) return;
     // Boundary edges, and the feet made here slide along their chain edge between their neighbours.
     std::vector<size_t> feet;  // column indices of the distinct bottoms
-    for (size_t c = 0; c < columns.size(); ++c)
+    for (size_t c : alongBoundary(bottom_s))
       if (feet.empty() || columns[feet.back()].front() != columns[c].front()) feet.push_back(c);
     for (size_t f = 0; f + 1 < feet.size(); ++f) {
       const MatElement& el = axis_.elements[elementUnder(bottom_s[feet[f]], bottom_s[feet[f + 1]])];
