@@ -42,7 +42,8 @@ using EdgeCurve = std::function<Vec2(int edge, double u)>;
 /// Improves the triangles in place without changing the boundary or any Fixed node: `passes` rounds of
 /// edge flips between two triangles of the same subdomain (where they are not locally Delaunay) and
 /// guarded Laplacian smoothing of the free and sliding nodes (a move is kept only if no incident
-/// triangle inverts and the worst incident radius ratio does not drop). Linear per pass.
+/// triangle inverts and the worst incident radius ratio rises, or none falls below min(the worst, 1/2)
+/// while their mean rises). Linear per pass.
 void improveMesh(Mesh& mesh, NodeMotion& motion, int passes, const EdgeCurve& curve);
 
 /// Conforming longest-edge bisection (Rivara) of the triangles near the targets until their longest

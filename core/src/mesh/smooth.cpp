@@ -1,7 +1,8 @@
 // Mesh improvement (Gursoy & Patrikalakis 1992, 4.1 and 4.2.4: "an iterative process in which the
 // position of an interior node is incrementally changed by averaging its coordinates and the
-// coordinates of all adjacent nodes"), guarded so that it never makes things worse: a node's move is
-// kept only when no incident triangle inverts and the worst incident radius ratio does not drop. Each
+// coordinates of all adjacent nodes"), guarded so that it never makes a bad triangle worse: a node's
+// move is kept only when no incident triangle inverts and either the worst incident radius ratio rises
+// or none falls below min(the worst, 1/2) while their mean rises (Around::betterThan). Each
 // pass first flips the edges between two triangles of the same subdomain that are not locally Delaunay
 // (the strips' diagonals are chosen one strip at a time; a flip across a strip's side evens out their
 // differing node counts), so the mesh stays conforming along the subdomains' sides and every triangle
@@ -109,16 +110,32 @@ Incidence incidence(const Mesh& mesh) {
   return inc;
 }
 
-double worstAround(const Mesh& mesh, const Incidence& inc, int v, Vec2 at) {
-  double worst = 1.0;
+// The worst and the mean radius ratio of the triangles round node v were it at `at`; a worst of −1
+// when one would invert.
+struct Around {
+  double worst = 1.0, mean = 0.0;
+  // A move is kept when the worst triangle round the node gets better, or when none of them drops
+  // below min(its worst, kFloor) and their mean gets better: a node held by one fair triangle still
+  // evens out the rest, and a bad triangle never gets worse.
+  static constexpr double kFloor = 0.5;
+  bool betterThan(const Around& o) const {
+    return worst > o.worst || (worst >= std::min(o.worst, kFloor) && mean > o.mean + 1e-12);
+  }
+};
+
+Around around(const Mesh& mesh, const Incidence& inc, int v, Vec2 at) {
+  Around a;
   for (int i = inc.start[v]; i < inc.start[v + 1]; ++i) {
     const auto& t = mesh.triangles[inc.triangles[i]];
     Vec2 p[3];
     for (int k = 0; k < 3; ++k) p[k] = t[k] == v ? at : mesh.nodes[t[k]];
-    if (!(cross(p[1] - p[0], p[2] - p[0]) > 0)) return -1.0;
-    worst = std::min(worst, radiusRatio(p[0], p[1], p[2]));
+    if (!(cross(p[1] - p[0], p[2] - p[0]) > 0)) return {-1.0, 0.0};
+    const double q = radiusRatio(p[0], p[1], p[2]);
+    a.worst = std::min(a.worst, q);
+    a.mean += q;
   }
-  return worst;
+  a.mean /= static_cast<double>(inc.start[v + 1] - inc.start[v]);
+  return a;
 }
 
 // One sweep of guarded Laplacian smoothing over the free nodes, and of the sliding ones along their
@@ -157,14 +174,14 @@ void laplacian(Mesh& mesh, NodeMotion& motion, const EdgeCurve& curve) {
       target = curve(s.edge, u);
     }
     // The whole step, else half of it, else a quarter: a node against a bad neighbour still moves.
-    const double before = worstAround(mesh, inc, v, mesh.nodes[v]);
+    const Around before = around(mesh, inc, v, mesh.nodes[v]);
     const Vec2 from = mesh.nodes[v];
     const double from_u = freedom == NodeFreedom::Slide ? motion.slide[v].u : 0.0;
     for (double step : {1.0, 0.5, 0.25}) {
       const double try_u = from_u + step * (u - from_u);
       const Vec2 at =
           freedom == NodeFreedom::Slide ? curve(motion.slide[v].edge, try_u) : from + step * (target - from);
-      if (worstAround(mesh, inc, v, at) > before) {
+      if (around(mesh, inc, v, at).betterThan(before)) {
         mesh.nodes[v] = at;
         if (freedom == NodeFreedom::Slide) motion.slide[v].u = try_u;
         break;
