@@ -315,7 +315,7 @@ TEST_CASE("cli: mesh writes the rectangle's mesh and its stats, the same bytes e
   CHECK(sub["count"].get<int>() == sub["by_sides"]["3"].get<int>() + sub["by_sides"]["4"].get<int>());
   CHECK(s["branch_points"]["convex_vertex"] == 4);
   for (const char* key : {"merged_short_branches", "merged_narrow_triangles", "joined_short_elements",
-                          "removed_reflex_regions"})
+                          "removed_reflex_regions", "killed_short_branches"})
     CHECK_MESSAGE(s["rules"].contains(key), key);
   for (const char* stage : {"read", "prepare", "mat", "decompose", "mesh", "write"})
     CHECK_MESSAGE(s["seconds"][stage].get<double>() >= 0, stage);

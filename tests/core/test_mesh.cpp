@@ -104,6 +104,35 @@ TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming mesh
   }
 }
 
+TEST_CASE("decompose: short branches contracted (Fig. 12), the modified axis inside the region") {
+  // Glyph outlines, curves approximated by many short elements, have runs of branches much shorter
+  // than the radius. Contracted, their vertices move by at most R/2 of their radius: each stays at
+  // least (1 − R/2) r from the boundary, and every side of every subdomain stays inside the region.
+  const DecomposeParams params;
+  int killed = 0;
+  for (const char* name : {"glyph_a.svg", "glyph_g.svg", "glyph_at.svg", "word_Mesh.svg"}) {
+    const pipeline::Result loaded = test::prepareFile(std::string(MATMESH_TEST_DATA) + "/svg/" + name);
+    REQUIRE(loaded.ok());
+    for (const auto& region : loaded.regions) {
+      const Meshed m = meshAndCheck(region.shape, {}, name);
+      killed += m.decomposition.rules.killed_short_branches;
+      const double tol = 1e-9 * m.shape.boundingBox().diagonal();
+      for (const auto& v : m.decomposition.vertices) {
+        if (v.r > 0)
+          CHECK(test::boundaryDistance(m.shape, v.position) >= (1 - 0.5 * params.short_branch) * v.r - tol);
+      }
+      for (const auto& e : m.decomposition.edges) {
+        if (e.kind == DecompositionEdge::Kind::Boundary) continue;
+        for (int k = 1; k < 8; ++k) {
+          const Vec2 p = edgePoint(m.axis, m.decomposition, e, k / 8.0);
+          CHECK_MESSAGE(m.shape.contains(p), name << ": (" << p.x << ", " << p.y << ")");
+        }
+      }
+    }
+  }
+  CHECK(killed > 0);
+}
+
 TEST_CASE("mesh: squares, regular polygons, discs and rings") {
   meshAndCheck(Shape{test::rectangle({0, 0}, {1, 1}), {}}, {}, "unit square");
   for (int n : {3, 4, 5, 6, 7, 8, 12, 17, 40, 64}) {

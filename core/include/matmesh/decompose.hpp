@@ -64,6 +64,8 @@ struct DecompositionEdge {
   int branch = -1;            // Branch: the MA branch
   double s0 = 0.0, s1 = 0.0;  // Boundary: 0..1 along a line, angle offset/sweep 0..1 along an arc;
                               // Branch: MaBranch curve parameters t
+  Vec2 shift0{0.0}, shift1{0.0};  // Branch: how far a rule moved the end vertices off the branch's ends
+                                  // (Fig. 12): the curve is bent by (1 − u)·shift0 + u·shift1
   bool rib = false;  // a rib, from a branch point (v0) down to its foot (v1) on `element`: a Segment,
                      // or a Branch normal to the element at a boundary vertex (a Voronoi edge)
   int left = -1, right = -1;  // subdomains on each side walking v0 → v1 (-1: outside the region)
@@ -78,6 +80,8 @@ enum class Rule : unsigned {
                                    // joint (Fig. 10's narrow subregions of short boundary elements)
   RemovedReflexRegion = 1u << 3,   // a narrow region at a reflex vertex merged into its neighbours
                                    // (Fig. 11)
+  KilledShortBranch = 1u << 4,     // a short MA branch on its far side contracted to a point (Fig. 12's
+                                   // kill-edge-vertex)
 };
 const char* ruleName(Rule r);
 
@@ -109,6 +113,7 @@ struct RuleCounts {
   int merged_narrow_triangles = 0;
   int joined_short_elements = 0;
   int removed_reflex_regions = 0;
+  int killed_short_branches = 0;
   bool operator==(const RuleCounts&) const = default;
 };
 

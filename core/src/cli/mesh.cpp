@@ -85,6 +85,7 @@ struct Figures {
     rules.merged_narrow_triangles += c.merged_narrow_triangles;
     rules.joined_short_elements += c.joined_short_elements;
     rules.removed_reflex_regions += c.removed_reflex_regions;
+    rules.killed_short_branches += c.killed_short_branches;
     if (coarse) {
       nodes += region.coarse.nodes.size();
       for (const auto& cell : region.coarse.cells) (cell.size() == 6 ? triangles : quadrilaterals) += 1;
@@ -125,7 +126,8 @@ struct Figures {
             {{"merged_short_branches", rules.merged_short_branches},
              {"merged_narrow_triangles", rules.merged_narrow_triangles},
              {"joined_short_elements", rules.joined_short_elements},
-             {"removed_reflex_regions", rules.removed_reflex_regions}}}};
+             {"removed_reflex_regions", rules.removed_reflex_regions},
+             {"killed_short_branches", rules.killed_short_branches}}}};
     if (coarse) j["quadrilaterals"] = quadrilaterals;
     return j;
   }

@@ -16,7 +16,7 @@ Vec2 edgePoint(const MedialAxis& axis, const Decomposition& d, const Decompositi
     case DecompositionEdge::Kind::Boundary:
       return detail::elementPoint(axis.elements[e.element], e.s0 + u * (e.s1 - e.s0));
     case DecompositionEdge::Kind::Branch:
-      return axis.branches[e.branch].at(e.s0 + u * (e.s1 - e.s0));
+      return axis.branches[e.branch].at(e.s0 + u * (e.s1 - e.s0)) + (1.0 - u) * e.shift0 + u * e.shift1;
     case DecompositionEdge::Kind::Segment:
       break;
   }

@@ -22,6 +22,13 @@
 
 namespace matmesh {
 
+int detail::sideCount(const Subdomain& s) {
+  // The far side counts as one side, except where it alone closes a triangle over the boundary.
+  const int ribs = (s.rib_a >= 0) + (s.rib_b >= 0);
+  const int far_sides = s.far.empty() ? 0 : (ribs == 0 && s.far.size() >= 2 ? 2 : 1);
+  return s.boundary.empty() ? 3 : 1 + ribs + far_sides;
+}
+
 const char* ruleName(Rule r) {
   switch (r) {
     case Rule::MergedShortBranch:
@@ -32,6 +39,8 @@ const char* ruleName(Rule r) {
       return "joined short elements";
     case Rule::RemovedReflexRegion:
       return "removed reflex region";
+    case Rule::KilledShortBranch:
+      return "killed short branch";
   }
   return "?";
 }
@@ -71,6 +80,7 @@ class Builder {
     for (const auto& members : chains()) {
       if (!addChain(members)) return std::move(d_);
     }
+    if (params_.merge_narrow) detail::killShortBranches(axis_, params_.short_branch, d_);
     dropUnusedEdges();
     linkNeighbours();
     return std::move(d_);
@@ -339,10 +349,7 @@ class Builder {
       s.rib_a = rib(p.top_a, p.a.vertex, rib_element);
       attach(s.rib_a, true, index);
     }
-    // The far side counts as one side, except where it alone closes a triangle over the boundary.
-    const int ribs = (s.rib_a >= 0) + (s.rib_b >= 0);
-    const int far_sides = p.far.empty() ? 0 : (ribs == 0 && p.far.size() >= 2 ? 2 : 1);
-    s.sides = s.boundary.empty() ? 3 : 1 + ribs + far_sides;
+    s.sides = detail::sideCount(s);
     d_.subdomains.push_back(std::move(s));
   }
 

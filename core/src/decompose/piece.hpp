@@ -51,4 +51,15 @@ struct Piece {
 void mergeNarrowPieces(const MedialAxis& axis, const Decomposition& d, const Chain& chain,
                        const DecomposeParams& params, std::vector<Piece>& pieces, RuleCounts& counts);
 
+/// Three or four: the sides of subdomain s from its boundary, ribs and far side.
+int sideCount(const Subdomain& s);
+
+/// Fig. 12's kill-edge-vertex: every MA branch on a far side shorter than R times the radius at its
+/// ends is contracted to a point (clusters of them to their centroid, each vertex moved at most R/2 of
+/// its radius, so the modified axis stays inside the region), the branches from the moved vertices bent
+/// to follow (DecompositionEdge::shift0/1). A contraction that would leave a subdomain with no
+/// boundary and no far side, make one cross itself or halve its area, is not made. The contracted
+/// edges are left with no subdomain on either side, to be dropped.
+void killShortBranches(const MedialAxis& axis, double R, Decomposition& d);
+
 }  // namespace matmesh::detail

@@ -99,6 +99,8 @@ void mergeNarrowPieces(const MedialAxis& axis, const Decomposition& d, const Cha
       case Rule::RemovedReflexRegion:
         counts.removed_reflex_regions++;
         break;
+      case Rule::KilledShortBranch:  // not a merge (killShortBranches)
+        break;
     }
     p.inner.push_back({p.top_a, p.a.vertex});
     p.inner.insert(p.inner.end(), q.inner.begin(), q.inner.end());

@@ -74,7 +74,7 @@ class StripMesher {
   detail::NodeMotion motion_;
   std::vector<int> vertex_node_;
   std::vector<char> is_foot_;  // per node, grown as feet are made
-  bool unused_ = false;        // some nodes are in no triangle (clipSubdomain)
+  bool unused_ = false;        // some nodes are in no triangle (clipSubdomain, a column left out)
   // Nodes of a rib or far side from v0 to v1, with the spacing at each.
   struct EdgeNodes {
     std::vector<int> nodes;
@@ -347,7 +347,8 @@ class StripMesher {
     std::vector<char> fixed;
     double last_s = 0.0;
     for (int i = 0; i <= n; ++i) {
-      auto it = kept.find(tops[i]);
+      // (A sector's far side is its apex twice: its kept ribs once.)
+      auto it = i > 0 && tops[i] == tops[i - 1] ? kept.end() : kept.find(tops[i]);
       if (it != kept.end()) {
         for (int bottom : it->second) {
           double bs = -1.0;
@@ -593,10 +594,19 @@ class StripMesher {
     std::vector<double> bottom_s{0.0};
     const int m = static_cast<int>(inner.size()) + 1;
     const int k = static_cast<int>(first.size()), l = static_cast<int>(last.size());
+    // A column between the same two nodes as the one before it (a fan's foot on a kept rib's, a kept
+    // rib on a side) is left out: its nodes would be a second row at the same places.
+    auto same = [](const Column& x, int bottom, int top) { return x.front() == bottom && x.back() == top; };
     for (int i = 1; i < m; ++i) {
       const ColumnEnds& c = inner[i - 1];
+      if (same(columns.back(), c.bottom, c.top)) continue;
       columns.push_back(column(c.bottom, c.top, std::max(2, equation11(i, m, k, l)), c.hb, c.ht));
       bottom_s.push_back(c.s);
+    }
+    if (columns.size() > 1 && same(columns.back(), last.front(), last.back())) {
+      unused_ = unused_ || columns.back().size() > 2;  // its nodes are dropped before improving
+      columns.pop_back();
+      bottom_s.pop_back();
     }
     columns.push_back(last);
     bottom_s.push_back(reflex ? 0.0 : chain.total());
