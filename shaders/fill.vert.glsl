@@ -2,6 +2,7 @@
 // Filled regions by the stencil method: each ring drawn as a triangle fan flips the stencil under it,
 // so after all rings the stencil is odd exactly inside the region (even-odd rule, holes included);
 // then a cover quad over the layer's bounds paints where the stencil is set. No triangulation needed.
+// The triangles of a mesh (mesh.frag.glsl) go through it too, indexed: fill and wireframe from one upload.
 layout(location = 0) in vec2 a_position;  // world units relative to the layer origin
 
 uniform vec2 u_offset;    // layer origin minus camera centre, world units

@@ -1,6 +1,9 @@
 // Scene drawing (renderer.hpp).
 #include "render/renderer.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 #include <vector>
@@ -48,13 +51,70 @@ void setColor(Program& p, const char* name, Color c) { glUniform4f(p.uniform(nam
 Renderer::Renderer()
     : line_("line.vert.glsl", "line.frag.glsl"),
       marker_("marker.vert.glsl", "marker.frag.glsl"),
-      fill_("fill.vert.glsl", "fill.frag.glsl") {}
+      fill_("fill.vert.glsl", "fill.frag.glsl"),
+      mesh_("fill.vert.glsl", "mesh.frag.glsl") {}
 
 Renderer::~Renderer() {
   for (auto& [name, b] : buffers_) {
     glDeleteVertexArrays(3, b.vao);
     glDeleteBuffers(3, b.vbo);
+    if (b.mesh_vao) {
+      glDeleteVertexArrays(1, &b.mesh_vao);
+      const GLuint buffers[] = {b.mesh_vbo, b.mesh_ebo, b.color_buffer};
+      glDeleteBuffers(3, buffers);
+      glDeleteTextures(1, &b.color_texture);
+    }
   }
+}
+
+template <class Local>
+void Renderer::uploadTriangles(const Triangles& t, Buffers& b, const Local& local) {
+  b.mesh_indices = GLsizei(3 * t.corners.size());
+  if (t.empty()) return;
+  if (!b.mesh_vao) {
+    glGenVertexArrays(1, &b.mesh_vao);
+    GLuint buffers[3];
+    glGenBuffers(3, buffers);
+    b.mesh_vbo = buffers[0];
+    b.mesh_ebo = buffers[1];
+    b.color_buffer = buffers[2];
+    glGenTextures(1, &b.color_texture);
+    bindAttribute(b.mesh_vao, b.mesh_vbo, 2, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.mesh_ebo);  // recorded in the vertex array
+  }
+  std::vector<glm::vec2> nodes;
+  nodes.reserve(t.nodes.size());
+  for (Vec2 p : t.nodes) nodes.push_back(local(p));
+  std::vector<std::uint8_t> colors;
+  colors.reserve(4 * t.colors.size());
+  for (const Color& c : t.colors)
+    for (float v : {c.r, c.g, c.b, c.a})
+      colors.push_back(std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)));
+  glBindVertexArray(b.mesh_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, b.mesh_vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(nodes.size() * sizeof(nodes[0])), nodes.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(t.corners.size() * sizeof(t.corners[0])), t.corners.data(),
+               GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  glBindBuffer(GL_TEXTURE_BUFFER, b.color_buffer);
+  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(colors.size()), colors.data(), GL_STATIC_DRAW);
+  glBindTexture(GL_TEXTURE_BUFFER, b.color_texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA8, b.color_buffer);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+}
+
+void Renderer::drawTriangles(const Buffers& b, const Camera& camera, Color color, bool per_triangle) {
+  setView(mesh_, b, camera);
+  setColor(mesh_, "u_color", color);
+  glUniform1i(mesh_.uniform("u_per_triangle"), per_triangle ? 1 : 0);
+  glUniform1i(mesh_.uniform("u_colors"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_BUFFER, b.color_texture);
+  glBindVertexArray(b.mesh_vao);
+  if (!per_triangle) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glDrawElements(GL_TRIANGLES, b.mesh_indices, GL_UNSIGNED_INT, nullptr);
+  if (!per_triangle) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
 
 void Renderer::upload(const Layer& layer, Buffers& b) {
@@ -120,7 +180,14 @@ void Renderer::upload(const Layer& layer, Buffers& b) {
   send(b.vbo[2], fill);
   b.segments = GLsizei(segments.size());
   b.markers = GLsizei(markers.size());
+  uploadTriangles(layer.triangles, b, local);
   b.revision = layer.revision;
+}
+
+Renderer::Buffers& Renderer::buffersOf(const Layer& layer) {
+  Buffers& b = buffers_[layer.name];
+  if (b.revision != layer.revision) upload(layer, b);
+  return b;
 }
 
 void Renderer::setView(Program& p, const Buffers& b, const Camera& camera) {
@@ -147,9 +214,14 @@ void Renderer::draw(const Scene& scene, const Camera& camera, Color background, 
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   for (const Layer& layer : scene.layers()) {
-    if (!layer.style.visible || layer.empty()) continue;
-    Buffers& b = buffers_[layer.name];
-    if (b.revision != layer.revision) upload(layer, b);
+    if (!layer.style.visible) continue;
+    if (!layer.edges_of.empty()) {
+      const Layer* source = scene.find(layer.edges_of);
+      if (source && !source->triangles.empty())
+        drawTriangles(buffersOf(*source), camera, layer.style.color, false);
+    }
+    if (layer.empty()) continue;
+    const Buffers& b = buffersOf(layer);
     const LayerStyle& s = layer.style;
 
     if (!b.ring_first.empty()) {
@@ -179,6 +251,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, Color background, 
       }
       glDisable(GL_STENCIL_TEST);
     }
+    if (b.mesh_indices > 0) drawTriangles(b, camera, s.color, true);
     if (b.segments > 0) {
       setView(line_, b, camera);
       glUniform1f(line_.uniform("u_half_width"), 0.5f * s.line_width_px * pixel_ratio);

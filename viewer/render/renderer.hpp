@@ -1,6 +1,8 @@
 // The OpenGL 3.3 core renderer of a Scene: layers bottom first, each as its fill (stencil even-odd, all
-// rings together or each ring alone in its own colour), then its lines (instanced capsule quads,
-// anti-aliased in the fragment shader, coloured per point), then its markers.
+// rings together or each ring alone in its own colour), its triangles (indexed, a colour per triangle
+// from a buffer texture), then its lines (instanced capsule quads, anti-aliased in the fragment shader,
+// coloured per point), then its markers. A layer that draws another's triangle edges (Layer::edges_of)
+// draws that layer's buffers again as lines (glPolygonMode), so a wireframe costs no upload of its own.
 // Geometry is uploaded once per layer revision, relative to the layer's own origin so float keeps the
 // precision of far-from-zero coordinates; colour, width and visibility are uniforms, so changing them
 // costs nothing. Needs a current GL 3.3 core context for its whole life.
@@ -40,13 +42,23 @@ class Renderer {
     std::vector<GLsizei> ring_count;
     std::vector<Color> ring_color;  // per ring, when each ring is filled alone
     GLint cover_first = 0;          // after the rings: four vertices of the layer's bounds, or of each ring's
+    GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ebo = 0;  // triangles: nodes and corner indices
+    GLuint color_buffer = 0, color_texture = 0;       // one RGBA8 texel per triangle
+    GLsizei mesh_indices = 0;
   };
+  /// The buffers of a layer, uploaded when its revision changed.
+  Buffers& buffersOf(const Layer& layer);
   void upload(const Layer& layer, Buffers& b);
+  template <class Local>
+  void uploadTriangles(const Triangles& t, Buffers& b, const Local& local);
+  /// The triangles' fill in their own colours times `color`, or (per_triangle false) their edges in it.
+  void drawTriangles(const Buffers& b, const Camera& camera, Color color, bool per_triangle);
   void setView(Program& p, const Buffers& b, const Camera& camera);
 
   Program line_;
   Program marker_;
   Program fill_;
+  Program mesh_;
   std::unordered_map<std::string, Buffers> buffers_;
 };
 

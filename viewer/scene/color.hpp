@@ -48,20 +48,51 @@ inline constexpr Color kFinal = Color::rgb8(230, 40, 40);
 inline constexpr Color kVoronoiEdges = Color::rgb8(150, 150, 170);
 inline constexpr Color kRegionEdges = Color::rgb8(200, 200, 210, 190);
 inline constexpr Color kDisc = Color::rgb8(255, 255, 255, 200);
+// The subdomains (paper 4.2.1): three- and four-sided ones, their edges and ribs, the branch points'
+// projections (feet) on the boundary, and the outline of a subdomain a processing rule changed (4.2.2),
+// by rule (ruleColor). The mesh's edges over its quality fill, and its worst triangle.
+inline constexpr Color kThreeSided = Color::rgb8(235, 150, 70, 150);
+inline constexpr Color kFourSided = Color::rgb8(80, 150, 230, 150);
+inline constexpr Color kSubdomainEdges = Color::rgb8(225, 225, 235);
+inline constexpr Color kRibs = Color::rgb8(150, 200, 255);
+inline constexpr Color kProjections = Color::rgb8(255, 220, 90);
+inline constexpr Color kMeshEdges = Color::rgb8(16, 18, 22, 150);
+inline constexpr Color kWorstTriangle = Color::rgb8(255, 0, 255);
 // The banner over the canvas that shows a reader's, the validator's or the medial axis engine's error.
 inline constexpr Color kBanner = {0.35f, 0.08f, 0.08f, 0.92f};
 }  // namespace palette
+
+/// Four colour stops evenly over [0, 1], blended linearly; u is clamped; opaque.
+inline Color rampColor(const Color (&stops)[4], double u) {
+  const double x = std::clamp(u, 0.0, 1.0) * 3.0;
+  const int i = std::min(int(x), 2);
+  const float f = float(x - i);
+  const Color a = stops[i], b = stops[i + 1];
+  return {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, 1.0f};
+}
 
 /// The colour of radius r as a fraction u = r / largest radius in [0, 1] (clamped): blue, green, yellow,
 /// red, bright enough everywhere to read on the dark background.
 inline Color radiusColor(double u) {
   constexpr Color stops[] = {Color::rgb8(50, 130, 255), Color::rgb8(40, 210, 150), Color::rgb8(250, 220, 40),
                              Color::rgb8(250, 70, 40)};
-  const double x = std::clamp(u, 0.0, 1.0) * 3.0;
-  const int i = std::min(int(x), 2);
-  const float f = float(x - i);
-  const Color a = stops[i], b = stops[i + 1];
-  return {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, 1.0f};
+  return rampColor(stops, u);
+}
+
+/// The colour of a mesh quality as a fraction u in [0, 1] of its best value (clamped): red for a sliver,
+/// orange, yellow, green for a well-shaped triangle (radius ratio 1, or a minimum angle of 60°).
+inline Color qualityColor(double u) {
+  constexpr Color stops[] = {Color::rgb8(220, 40, 40), Color::rgb8(245, 150, 40), Color::rgb8(240, 225, 60),
+                             Color::rgb8(60, 190, 90)};
+  return rampColor(stops, u);
+}
+
+/// The outline colour of a subdomain changed by a processing rule, by the rule's bit index (Rule's
+/// order: merged short branch, merged narrow triangle, joined short elements, removed reflex region).
+inline Color ruleColor(int bit) {
+  constexpr Color colors[] = {Color::rgb8(255, 80, 200), Color::rgb8(255, 60, 60), Color::rgb8(90, 255, 120),
+                              Color::rgb8(250, 250, 90)};
+  return colors[std::clamp(bit, 0, 3)];
 }
 
 /// A fill colour per boundary element for the Voronoi regions: hues a golden angle apart, so the

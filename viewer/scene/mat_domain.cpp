@@ -67,6 +67,13 @@ const VoronoiRegion* findVoronoiRegion(const std::vector<MatDomain>& domains, co
   return m && id.kind == PickId::Kind::VoronoiRegion ? item(m->regions, id.index) : nullptr;
 }
 
+const Subdomain* findSubdomain(const std::vector<MatDomain>& domains, const PickId& id) {
+  const MedialAxis* m = findAxis(domains, id);
+  return m && id.kind == PickId::Kind::Subdomain
+             ? item(domains[size_t(id.region)].decomposition.subdomains, id.index)
+             : nullptr;
+}
+
 Element elementGeometry(const MatElement& e) {
   if (e.kind == MatElement::Kind::Arc) return Arc{e.center, e.radius, e.start, e.end, e.ccw};
   return Line{e.start, e.end};

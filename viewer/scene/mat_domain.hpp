@@ -38,6 +38,7 @@ const MedialAxis* findAxis(const std::vector<MatDomain>& domains, const PickId& 
 const MaBranch* findBranch(const std::vector<MatDomain>& domains, const PickId& id);
 const BranchPoint* findBranchPoint(const std::vector<MatDomain>& domains, const PickId& id);
 const VoronoiRegion* findVoronoiRegion(const std::vector<MatDomain>& domains, const PickId& id);
+const Subdomain* findSubdomain(const std::vector<MatDomain>& domains, const PickId& id);
 
 /// A MAT element as a boundary element to draw: a line or an arc (a reflex vertex has no extent and
 /// gives a line of zero length at its point).

@@ -12,6 +12,7 @@ void clearGeometry(Layer& l) {
   l.fill_rings.clear();
   l.ring_colors.clear();
   l.ring_picks.clear();
+  l.triangles = {};
 }
 
 // Even-odd inside test of one closed ring (the last point joins the first).
@@ -24,6 +25,11 @@ bool insideRing(const std::vector<Vec2>& ring, Vec2 p) {
   return in;
 }
 
+// Inside or on a counter-clockwise triangle.
+bool insideTriangle(Vec2 a, Vec2 b, Vec2 c, Vec2 p) {
+  return cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0;
+}
+
 }  // namespace
 
 Box Layer::bounds() const {
@@ -33,6 +39,7 @@ Box Layer::bounds() const {
   for (const auto& m : markers) b.add(m.position);
   for (const auto& r : fill_rings)
     for (Vec2 p : r) b.add(p);
+  for (Vec2 p : triangles.nodes) b.add(p);
   return b;
 }
 
@@ -102,6 +109,11 @@ std::optional<Hit> Scene::pick(const Camera& camera, Vec2 pixel, double radius_p
     for (size_t r = 0; r < it->ring_picks.size() && r < it->fill_rings.size(); ++r)
       if (it->ring_picks[r] && it->fill_rings[r].size() > 2 && insideRing(it->fill_rings[r], w))
         return Hit{it->ring_picks[r], it->name, 0.0};
+    const Triangles& t = it->triangles;
+    for (size_t i = 0; i < t.picks.size() && i < t.corners.size(); ++i)
+      if (t.picks[i] && insideTriangle(t.nodes[size_t(t.corners[i][0])], t.nodes[size_t(t.corners[i][1])],
+                                       t.nodes[size_t(t.corners[i][2])], w))
+        return Hit{t.picks[i], it->name, 0.0};
   }
   return best;
 }

@@ -9,6 +9,7 @@
 // never re-upload or rebuild anything.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <list>
 #include <optional>
@@ -24,12 +25,13 @@ namespace matmesh::viewer {
 /// loop, element), or an item of the medial axis of document region `region` (a domain): an MA branch
 /// or Voronoi edge, a branch point, or a Voronoi region, by its index in that MedialAxis.
 struct PickId {
-  enum class Kind { None, BoundaryElement, Branch, BranchPoint, VoronoiRegion };
+  enum class Kind { None, BoundaryElement, Branch, BranchPoint, VoronoiRegion, Subdomain, Triangle };
   Kind kind = Kind::None;
   int region = -1;   // index into the regions of the document
   int loop = -1;     // 0 the outer loop, k > 0 holes[k - 1] (validate.hpp's numbering)
   int element = -1;  // index into the loop's elements
-  int index = -1;    // medial axis items: index into branches, branch_points or regions
+  int index = -1;    // medial axis items: index into branches, branch_points or regions; a subdomain's
+                     // index in its Decomposition, a triangle's in its Mesh
 
   static PickId boundaryElement(int region, int loop, int element) {
     return {Kind::BoundaryElement, region, loop, element, -1};
@@ -37,6 +39,8 @@ struct PickId {
   static PickId branch(int domain, int b) { return {Kind::Branch, domain, -1, -1, b}; }
   static PickId branchPoint(int domain, int p) { return {Kind::BranchPoint, domain, -1, -1, p}; }
   static PickId voronoiRegion(int domain, int r) { return {Kind::VoronoiRegion, domain, -1, -1, r}; }
+  static PickId subdomain(int domain, int s) { return {Kind::Subdomain, domain, -1, -1, s}; }
+  static PickId triangle(int domain, int t) { return {Kind::Triangle, domain, -1, -1, t}; }
   explicit operator bool() const { return kind != Kind::None; }
   bool operator==(const PickId&) const = default;
 };
@@ -46,6 +50,16 @@ struct Polyline {
   bool closed = false;  // joins the last point back to the first
   PickId pick;
   std::vector<Color> colors;  // one per point, times the layer's colour, blended along segments; empty: white
+};
+
+/// Triangles, each filled alone in its own colour (times the layer's): a mesh of many thousand triangles
+/// drawn in one call.
+struct Triangles {
+  std::vector<Vec2> nodes;
+  std::vector<std::array<int, 3>> corners;  // indices into nodes, counter-clockwise
+  std::vector<Color> colors;                // one per triangle
+  std::vector<PickId> picks;                // one per triangle when they answer `pick` (inside is a hit)
+  bool empty() const { return corners.empty(); }
 };
 
 struct Marker {
@@ -88,6 +102,9 @@ enum class LayerZ : int {
   MatEdges = 22,
   Contours = 25,
   MaBranches = 27,
+  Subdomains = 16,
+  MeshFill = 17,
+  MeshEdges = 18,
   Approximation = 30,
   Ends = 40,
   BranchPoints = 45,
@@ -110,9 +127,13 @@ struct Layer {
   std::vector<std::vector<Vec2>> fill_rings;  // filled together by the even-odd rule (holes subtract)
   std::vector<Color> ring_colors;  // one per ring: each ring filled alone in its colour (times the layer's)
   std::vector<PickId> ring_picks;  // one per ring when the rings answer `pick` (inside counts as a hit)
+  Triangles triangles;
+  /// The name of another layer whose triangles this one draws as their edges, in its own colour, from
+  /// that layer's buffers (a wireframe over a fill; hiding either leaves the other). Kept across rebuilds.
+  std::string edges_of;
   std::uint64_t revision = 0;
 
-  bool empty() const { return lines.empty() && markers.empty() && fill_rings.empty(); }
+  bool empty() const { return lines.empty() && markers.empty() && fill_rings.empty() && triangles.empty(); }
   Box bounds() const;
 };
 

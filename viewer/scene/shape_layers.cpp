@@ -88,6 +88,14 @@ void buildHighlight(Scene& scene, const char* name, const PickId& id) {
         if (m.pick == id) markers.push_back(m);
       for (size_t r = 0; r < l.ring_picks.size() && r < l.fill_rings.size(); ++r)
         if (l.ring_picks[r] == id) outlines.push_back({l.fill_rings[r], true, id, {}});
+      const Triangles& t = l.triangles;
+      for (size_t i = 0; i < t.picks.size() && i < t.corners.size(); ++i)
+        if (t.picks[i] == id)
+          outlines.push_back({{t.nodes[size_t(t.corners[i][0])], t.nodes[size_t(t.corners[i][1])],
+                               t.nodes[size_t(t.corners[i][2])]},
+                              true,
+                              id,
+                              {}});
     }
   }
   Layer& out = scene.rebuild(name, "Overlay", hover ? LayerZ::Hover : LayerZ::Selection, style);

@@ -2,8 +2,10 @@
 #include "scene/stage.hpp"
 
 #include "scene/mat_layers.hpp"
+#include "scene/mesh_layers.hpp"
 #include "scene/offset_layers.hpp"
 #include "scene/region_layers.hpp"
+#include "scene/subdomain_layers.hpp"
 
 namespace matmesh::viewer {
 
@@ -17,6 +19,10 @@ const char* stageName(Stage s) {
       return "mat";
     case Stage::Regions:
       return "regions";
+    case Stage::Subdomains:
+      return "subdomains";
+    case Stage::Mesh:
+      return "mesh";
   }
   return "?";
 }
@@ -38,6 +44,11 @@ std::vector<const char*> stageLayers(Stage s) {
               layer::kIntermediatePoints, layer::kFinalPoints,  layer::kDisc};
     case Stage::Regions:
       return {layer::kRegions, layer::kRegionEdges};
+    case Stage::Subdomains:
+      return {layer::kSubdomains, layer::kSubdomainEdges, layer::kRibs, layer::kProjections,
+              layer::kRuleMarks};
+    case Stage::Mesh:
+      return {layer::kMeshFill, layer::kMeshEdges, layer::kWorstTriangle};
   }
   return {};
 }
