@@ -126,7 +126,7 @@ ShotOptions sessionOptions(const Settings& st, const std::string& input, Stage s
 // draws nothing would time an empty picture.
 void warmUp(HeadlessSession& session) {
   for (int i = 0; i < 5; ++i) {
-    session.viewer().waitForMedialAxis();
+    session.viewer().waitForPipeline();
     session.frame();
   }
   const ViewerState& s = session.state();
@@ -191,7 +191,7 @@ LatencyRow timeThresholdChanges(HeadlessSession& session, const Settings& st, co
   ViewerState& s = session.viewer().state();
   for (int c = 0; c < st.changes; ++c) {
     double ta = angles[size_t(c) % std::size(angles)];
-    if (ta == s.threshold_angle_deg) ta += 1.0;
+    if (ta == s.params.mat.threshold_angle_deg) ta += 1.0;
     const auto t0 = Clock::now();
     session.viewer().setThresholdAngle(ta);
     auto frame_start = t0;
@@ -200,7 +200,7 @@ LatencyRow timeThresholdChanges(HeadlessSession& session, const Settings& st, co
       session.frame();
       ++row.frames;
       if (msSince(t0) > 60000.0) throw std::runtime_error("no medial axis after 60 s");
-    } while (!s.mat || s.mat->threshold_angle_deg != ta);
+    } while (!s.mat || s.mat->params().mat.threshold_angle_deg != ta);
     row.total_ms.push_back(msSince(t0));
     row.compute_ms.push_back(s.mat->ms);
     row.last_frame_ms.push_back(msSince(frame_start));

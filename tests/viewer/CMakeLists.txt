@@ -49,14 +49,14 @@ add_test(NAME viewer-headless-screenshot
                  --screenshot ${CMAKE_CURRENT_BINARY_DIR}/headless-plate.png ${SAMPLE})
 set_tests_properties(viewer-headless-screenshot PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
 # The stages by name, with an offset distance; an unknown stage is bad usage (exit 2).
-foreach(stage shape offsets mat regions)
+foreach(stage shape offsets mat regions subdomains mesh)
   add_test(NAME viewer-headless-stage-${stage}
            COMMAND sh -c "rm -f \"$1\"; \"$0\" --headless --size 320x200 --stage $2 --offset 0.5 --screenshot \"$1\" \"$3\" && [ -s \"$1\" ]"
                    $<TARGET_FILE:matmesh-viewer> ${CMAKE_CURRENT_BINARY_DIR}/headless-${stage}.png ${stage} ${SAMPLE})
   set_tests_properties(viewer-headless-stage-${stage} PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
 endforeach()
 add_test(NAME viewer-headless-bad-stage
-         COMMAND sh -c "\"$0\" --headless --stage mesh --screenshot never.png \"$1\" 2>&1; echo exit=$?"
+         COMMAND sh -c "\"$0\" --headless --stage strips --screenshot never.png \"$1\" 2>&1; echo exit=$?"
                  $<TARGET_FILE:matmesh-viewer> ${SAMPLE})
 set_tests_properties(viewer-headless-bad-stage PROPERTIES PASS_REGULAR_EXPRESSION "--stage.*\nexit=2")
 # A file that does not load: exit code 1 and the reader's one-line error, no picture written.

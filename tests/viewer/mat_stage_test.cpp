@@ -36,7 +36,7 @@ ShotOptions stageSession(const Shape& s, Stage stage) {
 
 // A frame after the worker is idle: the frame that takes its result and draws it.
 void settle(HeadlessSession& session) {
-  session.viewer().waitForMedialAxis();
+  session.viewer().waitForPipeline();
   session.frame();
 }
 
@@ -63,7 +63,7 @@ TEST_CASE("threshold angle: a new TA re-runs the axis of a 16-gon and the new on
   session.frame();  // asks the worker
   settle(session);
   REQUIRE(s.mat);
-  CHECK(s.mat->threshold_angle_deg == 180.0);
+  CHECK(s.mat->params().mat.threshold_angle_deg == 180.0);
   CHECK(maBranches(s) == 16);  // every corner bisector, meeting at the centre
   CHECK(drawnMaBranches(s) == 16);
   const std::uint64_t serial = s.mat_serial;
@@ -72,7 +72,7 @@ TEST_CASE("threshold angle: a new TA re-runs the axis of a 16-gon and the new on
   session.viewer().setThresholdAngle(150.0);
   session.frame();
   settle(session);
-  CHECK(s.mat->threshold_angle_deg == 150.0);
+  CHECK(s.mat->params().mat.threshold_angle_deg == 150.0);
   CHECK(s.mat_serial != serial);
   CHECK(maBranches(s) == 0);  // 157.5° corners above TA: their bisectors are Voronoi edges only
   CHECK(drawnMaBranches(s) == 0);
@@ -84,7 +84,7 @@ TEST_CASE("threshold angle: a new TA re-runs the axis of a 16-gon and the new on
   session.viewer().setThresholdAngle(180.0);
   session.frame();
   settle(session);
-  CHECK(s.mat->threshold_angle_deg == 180.0);
+  CHECK(s.mat->params().mat.threshold_angle_deg == 180.0);
   CHECK(drawnMaBranches(s) == 16);
 }
 

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
-  if (o.headless) return runHeadless(argv);
+  if (o.headless || !o.export_mesh.empty()) return runHeadless(argv);  // an export needs no window
 
   glfwSetErrorCallback([](int code, const char* text) { g_glfw_error = std::to_string(code) + ": " + text; });
   if (!glfwInit()) {
@@ -118,6 +118,8 @@ int main(int argc, char** argv) {
     config.recent_file = shot ? "" : RecentFiles::defaultFile();
     config.stage = parseStage(o.stage).value_or(Stage::Shape);  // CLI11 checked the name
     config.offset = o.offset;
+    config.params = o.params;
+    config.msh_version = o.msh_version;
     config.wake = [] { glfwPostEmptyEvent(); };  // a medial axis is ready: draw it now
     config.assets_dir = MATMESH_ASSETS_DIR;
     if (const char* assets = std::getenv("MATMESH_ASSETS"); assets && *assets) config.assets_dir = assets;
@@ -136,7 +138,7 @@ int main(int argc, char** argv) {
       // the headless frames do, so it shows the stage asked for.
       if (shot) {
         glfwPollEvents();
-        viewer.waitForMedialAxis();
+        viewer.waitForPipeline();
       } else if (viewer.animating()) {
         glfwPollEvents();
       } else {

@@ -1,7 +1,10 @@
 // Command-line options of both viewer binaries (options.hpp).
 #include "app/options.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 
 #include "scene/stage.hpp"
 
@@ -13,19 +16,34 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_flag("--headless", o.headless,
                "Render off-screen with OSMesa (no window system); needs --screenshot");
   app.add_option("--screenshot", o.screenshot, "Write the frame to this PNG file and exit");
-  app.add_option_function<std::string>(
+  // Given once or twice (a frame size and a size factor), as `--size WxH --size F`.
+  const auto size = [&o](const std::string& s) {
+    // A number is `matmesh mesh`'s --size F; WxH the frame size.
+    char* end = nullptr;
+    const double f = std::strtod(s.c_str(), &end);
+    if (!s.empty() && *end == '\0') {
+      if (!(f > 0) || !std::isfinite(f))
+        throw CLI::ValidationError("--size", "the size factor F must be a positive number");
+      o.params.mesh.size = f;
+      return;
+    }
+    int w = 0, h = 0;
+    char x = 0, rest = 0;
+    if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 16 ||
+        h < 16 || w > 16384 || h > 16384)
+      throw CLI::ValidationError("--size", "expected WxH with 16 <= W, H <= 16384, e.g. 1280x800, or F");
+    o.width = w;
+    o.height = h;
+  };
+  app.add_option_function<std::vector<std::string>>(
          "--size",
-         [&o](const std::string& s) {
-           int w = 0, h = 0;
-           char x = 0, rest = 0;
-           if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
-               w < 16 || h < 16 || w > 16384 || h > 16384)
-             throw CLI::ValidationError("--size", "expected WxH with 16 <= W, H <= 16384, e.g. 1280x800");
-           o.width = w;
-           o.height = h;
+         [size](const std::vector<std::string>& values) {
+           for (const std::string& v : values) size(v);
          },
-         "Frame size in pixels, WxH (default 1280x800)")
-      ->type_name("WxH");
+         "Frame size in pixels, WxH (default 1280x800); or a number F: node spacing as a fraction of the "
+         "radius function (matmesh mesh --size, default 0.5)")
+      ->type_name("WxH|F")
+      ->allow_extra_args(false);
   std::vector<std::string> stages;
   for (Stage s : kAllStages) stages.push_back(stageName(s));
   app.add_option("--stage", o.stage, "Stage to show")->check(CLI::IsMember(stages))->capture_default_str();
@@ -41,6 +59,45 @@ void addOptions(CLI::App& app, Options& o) {
       ->type_name("LAYER")
       ->allow_extra_args(false);  // one name per --hide, so INPUT after it stays INPUT
   app.add_flag("--timing", o.timing, "Print the first and the steady frame time (headless)");
+
+  // `matmesh mesh`'s options, by its names, ranges and defaults (core/src/cli/mesh.cpp).
+  pipeline::Params& p = o.params;
+  app.add_option("--max-size", p.mesh.max_size, "Absolute upper bound H on the edge length (0: none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--threshold-angle", p.mat.threshold_angle_deg,
+                 "Threshold angle TA in degrees: convex vertices up to TA (material angle) get an MA branch")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  app.add_option("--max-aspect", p.decompose.max_aspect,
+                 "Aspect ratio AR above which a narrow triangular subdomain is reshaped or removed")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, std::numeric_limits<double>::max()));
+  app.add_option("--short-branch", p.decompose.short_branch,
+                 "Ratio R of branch length to its largest radius below which an MA branch is short")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--smooth", p.mesh.smooth, "Smoothing passes (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--curve-tolerance", p.prepare.tolerances.curve,
+                 "Curve approximation tolerance, relative to the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option(
+         "--export-mesh", o.export_mesh,
+         "Write the mesh as File > Export does (as `matmesh mesh -o OUT` with the same options) and exit")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            return io::isMeshExtension(s)
+                       ? std::string()
+                       : "the mesh file must end in .msh, .vtu, .obj, .node, .svg or .json";
+          },
+          "OUT.msh|.vtu|.obj|.node|.svg|.json"));
+  app.add_flag("--coarse", o.coarse, "--export-mesh writes the coarse mesh (the subdomains) instead");
+  app.add_option("--msh-version", o.msh_version, "Gmsh file version of .msh output")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"4.1", "2.2"}));
 }
 
 }  // namespace matmesh::viewer

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <matmesh/mesh_io.hpp>
+#include <matmesh/pipeline.hpp>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,12 @@ struct Options {
   bool panels = true;               // --no-panels: the canvas alone (golden images)
   std::vector<std::string> hidden;  // --hide LAYER (repeatable): layers to start hidden
   bool timing = false;              // --timing: print first and steady frame times (headless)
+  // The options of `matmesh mesh` by the same names and defaults: --threshold-angle, --max-aspect,
+  // --short-branch, --size F (a number; WxH is the frame size), --max-size, --smooth, --curve-tolerance.
+  pipeline::Params params;
+  std::string export_mesh;  // --export-mesh OUT.msh|.vtu|…: write what File > Export writes, and exit
+  bool coarse = false;      // --coarse: export the coarse mesh (the subdomains) instead
+  std::string msh_version = io::MeshWriteOptions{}.msh_version;  // --msh-version 4.1|2.2
 };
 
 /// Declares the options above on `app`.

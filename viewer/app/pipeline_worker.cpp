@@ -1,42 +1,37 @@
-// The medial axis worker thread (mat_worker.hpp).
-#include "app/mat_worker.hpp"
+// The pipeline's worker thread (pipeline_worker.hpp).
+#include "app/pipeline_worker.hpp"
 
 #include <chrono>
 
 namespace matmesh::viewer {
 
-MatResult computeDomains(const MatRequest& request, const pipeline::Result* previous) {
-  const auto t0 = std::chrono::steady_clock::now();
-  MatResult r;
-  r.revision = request.revision;
-  r.curve_tolerance = request.curve_tolerance;
-  r.threshold_angle_deg = request.threshold_angle_deg;
-  pipeline::Params params;
-  params.prepare.tolerances.curve = request.curve_tolerance;
-  params.mat.threshold_angle_deg = request.threshold_angle_deg;
-  params.until = pipeline::Stage::Mat;
-  if (previous) {
-    r.pipeline = std::make_shared<const pipeline::Result>(pipeline::rerun(*previous, params));
-  } else {
-    io::Drawing drawing;
-    drawing.regions = request.regions;
-    r.pipeline =
-        std::make_shared<const pipeline::Result>(pipeline::run({request.name, std::move(drawing)}, params));
-  }
-  if (r.pipeline->error) r.error = r.pipeline->error->message;
-  r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+std::shared_ptr<const pipeline::Result> runPipeline(const PipelineRequest& request,
+                                                    const pipeline::Result* previous) {
+  if (previous) return std::make_shared<const pipeline::Result>(pipeline::rerun(*previous, request.params));
+  if (request.prepared)
+    return std::make_shared<const pipeline::Result>(pipeline::rerun(*request.prepared, request.params));
+  io::Drawing drawing;
+  drawing.regions = request.regions;
+  return std::make_shared<const pipeline::Result>(
+      pipeline::run({request.name, std::move(drawing)}, request.params));
 }
 
-MatWorker::MatWorker(std::function<void()> on_result)
+std::shared_ptr<const pipeline::Result> withoutRules(const pipeline::Result& r) {
+  pipeline::Params params = r.params;
+  params.decompose.merge_narrow = false;
+  params.until = pipeline::Stage::Decompose;
+  return std::make_shared<const pipeline::Result>(pipeline::rerun(r, params));
+}
+
+PipelineWorker::PipelineWorker(std::function<void()> on_result)
     : on_result_(std::move(on_result)), thread_([this](std::stop_token stop) { run(stop); }) {}
 
-MatWorker::~MatWorker() {
+PipelineWorker::~PipelineWorker() {
   thread_.request_stop();
   wake_.notify_all();
 }
 
-void MatWorker::submit(MatRequest request) {
+void PipelineWorker::submit(PipelineRequest request) {
   {
     std::lock_guard lock(mutex_);
     pending_ = std::move(request);
@@ -45,34 +40,48 @@ void MatWorker::submit(MatRequest request) {
   wake_.notify_all();
 }
 
-std::optional<MatResult> MatWorker::take() {
+std::optional<PipelineResult> PipelineWorker::take() {
   std::lock_guard lock(mutex_);
-  std::optional<MatResult> r = std::move(done_);
+  std::optional<PipelineResult> r = std::move(done_);
   done_.reset();
   return r;
 }
 
-bool MatWorker::busy() const {
+bool PipelineWorker::busy() const {
   std::lock_guard lock(mutex_);
   return pending_.has_value() || running_;
 }
 
-void MatWorker::wait() {
+void PipelineWorker::wait() {
   std::unique_lock lock(mutex_);
   idle_.wait(lock, [&] { return !pending_ && !running_; });
 }
 
-void MatWorker::run(std::stop_token stop) {
+PipelineResult PipelineWorker::compute(const PipelineRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!last_ || last_revision_ != request.revision) last_.reset(), last_good_.reset();
+  PipelineResult r;
+  r.revision = request.revision;
+  last_ = runPipeline(request, last_.get());
+  last_revision_ = request.revision;
+  if (last_->ok()) last_good_ = last_;
+  r.kept = !last_->ok() && last_good_;
+  r.pipeline = r.kept ? last_good_ : last_;
+  if (last_->error) r.error = last_->error->message;
+  if (request.before_rules && r.pipeline->has(pipeline::Stage::Decompose))
+    r.before = withoutRules(*r.pipeline);
+  r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+void PipelineWorker::run(std::stop_token stop) {
   std::unique_lock lock(mutex_);
   while (wake_.wait(lock, stop, [&] { return pending_.has_value(); })) {
-    const MatRequest request = std::move(*pending_);
+    const PipelineRequest request = std::move(*pending_);
     pending_.reset();
     running_ = true;
     lock.unlock();
-    const bool same_regions = last_ && last_revision_ == request.revision;
-    MatResult result = computeDomains(request, same_regions ? last_.get() : nullptr);
-    last_ = result.pipeline;
-    last_revision_ = request.revision;
+    PipelineResult result = compute(request);
     lock.lock();
     running_ = false;
     const bool newest = !pending_;  // a request submitted meanwhile supersedes this result

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <matmesh/io.hpp>
 #include <matmesh/mat_io.hpp>
+#include <matmesh/mesh_io.hpp>
 #include <matmesh/offsets_svg.hpp>
 #include <matmesh/pipeline.hpp>
 #include <nlohmann/json.hpp>
@@ -21,9 +22,11 @@
 #include "scene/draft_layers.hpp"
 #include "scene/grid.hpp"
 #include "scene/mat_layers.hpp"
+#include "scene/mesh_layers.hpp"
 #include "scene/offset_layers.hpp"
 #include "scene/region_layers.hpp"
 #include "scene/shape_layers.hpp"
+#include "scene/subdomain_layers.hpp"
 
 namespace matmesh::viewer {
 
@@ -51,6 +54,21 @@ bool isMedialAxisPick(const PickId& id) {
   return id.kind != PickId::Kind::None && id.kind != PickId::Kind::BoundaryElement;
 }
 
+// What a stage's run is called in its messages.
+const char* runName(Stage s) {
+  return s == Stage::Mesh ? "mesh" : s == Stage::Subdomains ? "subdomains" : "medial axis";
+}
+
+// A box about the triangle, three times its size, so it shows with its neighbours.
+Box aroundTriangle(const std::array<Vec2, 3>& t) {
+  Box b;
+  for (Vec2 p : t) b.add(p);
+  const Vec2 grow = b.max - b.min;
+  b.add(b.min - grow);
+  b.add(b.max + grow);
+  return b;
+}
+
 }  // namespace
 
 Viewer::Viewer(ViewerConfig config) : renderer_(std::make_unique<Renderer>()), worker_(config.wake) {
@@ -59,7 +77,8 @@ Viewer::Viewer(ViewerConfig config) : renderer_(std::make_unique<Renderer>()), w
   s_.offset_h = s_.config.offset;
   s_.show_panels = s_.config.panels;
   s_.recent = RecentFiles(s_.config.recent_file);
-  s_.curve_tolerance = kDefaultCurveTolerance;
+  s_.params = s_.config.params;
+  s_.msh_version = s_.config.msh_version;
   if (!s_.config.assets_dir.empty()) s_.samples = listShapeFiles(s_.config.assets_dir);
   std::error_code ec;
   s_.browse_dir = fs::current_path(ec).string();
@@ -68,6 +87,7 @@ Viewer::Viewer(ViewerConfig config) : renderer_(std::make_unique<Renderer>()), w
   s_.mat_svg_path = "medial-axis.svg";
   s_.mat_json_path = "medial-axis.json";
   s_.offsets_svg_path = "offsets.svg";
+  s_.mesh_stem = "matmesh";
   pending_hidden_.insert(s_.config.hidden_layers.begin(), s_.config.hidden_layers.end());
 }
 
@@ -107,7 +127,8 @@ bool Viewer::open(const std::string& path) {
     d.path = path;
     d.name = fs::path(path).filename().string();
     for (pipeline::Region& region : loaded.regions) d.regions.push_back(std::move(region.input));
-    d.warnings = std::move(loaded.warnings);
+    d.warnings = loaded.warnings;
+    d.prepared = std::make_shared<const pipeline::Result>(std::move(loaded));
     const size_t count = d.regions.size();
     setMode(Mode::View);
     setDocument(std::move(d));
@@ -121,6 +142,7 @@ bool Viewer::open(const std::string& path) {
     s_.mat_svg_path = p.stem().string() + "-mat.svg";
     s_.mat_json_path = p.stem().string() + "-mat.json";
     s_.offsets_svg_path = p.stem().string() + "-offsets.svg";
+    s_.mesh_stem = p.stem().string();
     char text[160];
     std::snprintf(text, sizeof text, "opened %zu region(s) in %.1f ms", count, msSince(t0));
     post(s_.doc.warnings.empty() ? Message::Level::Info : Message::Level::Warning,
@@ -164,7 +186,7 @@ void Viewer::startDrawing(bool from_current_shape) {
   if (from_current_shape) {
     std::vector<Shape> arcs;
     Tolerances tol;
-    tol.curve = s_.curve_tolerance;
+    tol.curve = s_.params.prepare.tolerances.curve;
     std::vector<Issue> issues;
     for (const Shape& r : s_.doc.regions) arcs.push_back(pipeline::approximateValid(r, tol, issues));
     d = draftFromRegions(arcs);
@@ -214,30 +236,46 @@ void Viewer::togglePlay() {
   s_.playing = true;
 }
 
-void Viewer::requestMedialAxis() {
+PipelineRequest Viewer::request(pipeline::Stage until) const {
+  PipelineRequest r;
+  r.revision = s_.doc.revision;
+  r.name = s_.doc.name;
+  r.regions = s_.doc.regions;
+  r.prepared = s_.doc.prepared;
+  r.params = s_.params;
+  r.params.until = until;
+  r.before_rules = s_.stage == Stage::Subdomains && s_.before_rules;
+  return r;
+}
+
+void Viewer::requestPipeline() {
   const bool wanted = needsMedialAxis(s_.stage) && !s_.doc.regions.empty();
-  if (wanted && (s_.doc.revision != asked_revision_ || s_.curve_tolerance != asked_tolerance_ ||
-                 s_.threshold_angle_deg != asked_angle_)) {
-    worker_.submit(
-        {s_.doc.revision, s_.doc.name, s_.doc.regions, s_.curve_tolerance, s_.threshold_angle_deg});
-    asked_revision_ = s_.doc.revision;
-    asked_tolerance_ = s_.curve_tolerance;
-    asked_angle_ = s_.threshold_angle_deg;
+  if (wanted) {
+    PipelineRequest r = request(pipelineUntil(s_.stage));
+    const bool changed = !asked_params_ || firstChangedStage(*asked_params_, r.params) ||
+                         asked_params_->until != r.params.until;
+    if (s_.doc.revision != asked_revision_ || changed || r.before_rules != asked_before_) {
+      asked_revision_ = r.revision;
+      asked_params_ = r.params;
+      asked_before_ = r.before_rules;
+      worker_.submit(std::move(r));
+    }
   }
   s_.mat_busy = worker_.busy();
 }
 
-void Viewer::takeMedialAxis() {
-  std::optional<MatResult> r = worker_.take();
+void Viewer::takeResult() {
+  std::optional<PipelineResult> r = worker_.take();
   if (!r || r->revision != s_.doc.revision) return;
   s_.mat = std::move(r);
   ++s_.mat_serial;
   s_.events = offsetEvents(s_.mat->domains());
   s_.largest_radius = largestRadius(s_.mat->domains());
   s_.mat_error = s_.mat->error;
+  s_.largest_length_scale = largestLengthScale(s_.mat->domains());
   if (s_.offset_h < 0) s_.offset_h = s_.largest_radius / 3.0;
   s_.offset_h = std::min(s_.offset_h, s_.largest_radius);
-  // Indices into the old axis name nothing in the new one.
+  // Indices into the old results name nothing in the new ones.
   if (isMedialAxisPick(s_.hovered)) s_.hovered = canvas_hover_ = {};
   if (isMedialAxisPick(s_.selected)) s_.selected = {};
   size_t points = 0, branches = 0;
@@ -245,11 +283,27 @@ void Viewer::takeMedialAxis() {
     points += d.axis.branch_points.size();
     branches += d.axis.branches.size();
   }
-  char text[200];
-  std::snprintf(text, sizeof text, "medial axis in %.1f ms: %zu branch points, %zu branches, %zu stages",
-                s_.mat->ms, points, branches, s_.events.size());
+  size_t subdomains = 0, triangles = 0;
+  for (const MatDomain& d : s_.mat->domains()) {
+    subdomains += d.decomposition.subdomains.size();
+    triangles += d.mesh.triangles.size();
+  }
+  char text[240];
+  const int n = std::snprintf(text, sizeof text, "%s in %.1f ms: %zu branch points, %zu branches",
+                              runName(s_.stage), s_.mat->ms, points, branches);
+  const pipeline::Result& p = *s_.mat->pipeline;
+  if (p.has(pipeline::Stage::Mesh))
+    std::snprintf(text + n, sizeof text - size_t(n), ", %zu subdomains, %zu triangles", subdomains,
+                  triangles);
+  else if (p.has(pipeline::Stage::Decompose))
+    std::snprintf(text + n, sizeof text - size_t(n), ", %zu subdomains", subdomains);
+  else
+    std::snprintf(text + n, sizeof text - size_t(n), ", %zu stages", s_.events.size());
+  const std::string error = std::string(runName(s_.stage)) + ": " + s_.mat_error;
   post(s_.mat_error.empty() ? Message::Level::Info : Message::Level::Error,
-       s_.mat_error.empty() ? text : "medial axis: " + s_.mat_error);
+       s_.mat_error.empty() ? text
+       : s_.mat->kept       ? error + " (the last good result stays)"
+                            : error);
 }
 
 void Viewer::advancePlayback() {
@@ -271,15 +325,76 @@ bool Viewer::exportMedialAxis(const std::string& path) {
   for (const MatDomain& d : s_.mat->domains()) axes.push_back(d.axis);
   try {
     const std::string source = s_.doc.path.empty() ? s_.doc.name : s_.doc.path;
-    io::writeFile(path, fs::path(path).extension() == ".svg"
-                            ? io::matToSvg(axes, source)
-                            : io::matToJson(axes, source, s_.mat->threshold_angle_deg).dump() + "\n");
+    io::writeFile(path,
+                  fs::path(path).extension() == ".svg"
+                      ? io::matToSvg(axes, source)
+                      : io::matToJson(axes, source, s_.mat->params().mat.threshold_angle_deg).dump() + "\n");
   } catch (const std::exception& e) {
     post(Message::Level::Error, e.what());
     return false;
   }
   post(Message::Level::Info, "wrote " + path);
   return true;
+}
+
+bool Viewer::exportMesh(const std::string& path, bool coarse) {
+  if (s_.doc.regions.empty()) {
+    post(Message::Level::Error, "nothing to export: there is no valid shape");
+    return false;
+  }
+  PipelineRequest r = request(pipeline::Stage::Mesh);
+  r.params.output.coarse = coarse;
+  const std::shared_ptr<const pipeline::Result> run =
+      runPipeline(r, s_.mat ? s_.mat->pipeline.get() : nullptr);
+  if (run->error) {
+    post(Message::Level::Error, run->error->message);
+    return false;
+  }
+  const io::MeshWriteOptions options{s_.msh_version, s_.doc.path.empty() ? s_.doc.name : s_.doc.path};
+  try {
+    if (coarse) {
+      std::vector<CoarseMesh> meshes;
+      for (const pipeline::Region& region : run->regions) meshes.push_back(region.coarse);
+      io::writeCoarseMesh(path, meshes, options);
+    } else {
+      std::vector<Mesh> meshes;
+      for (const pipeline::Region& region : run->regions) meshes.push_back(region.mesh);
+      io::writeMesh(path, meshes, options);
+    }
+  } catch (const std::exception& e) {
+    post(Message::Level::Error, e.what());
+    return false;
+  }
+  post(Message::Level::Info, "wrote " + path);
+  return true;
+}
+
+void Viewer::flyTo(const PickId& triangle) {
+  const auto corners = findTriangle(s_.domains(), triangle);
+  if (!corners) return;
+  fly_from_ = {s_.camera.pixelToWorld({s_.canvas.min.x, s_.canvas.max.y}),
+               s_.camera.pixelToWorld({s_.canvas.max.x, s_.canvas.min.y})};
+  fly_to_ = aroundTriangle(*corners);
+  fly_frame_ = 0;
+  s_.selected = triangle;
+}
+
+void Viewer::advanceFlight() {
+  if (fly_frame_ >= kFlyFrames) return;
+  ++fly_frame_;
+  // Smoothstep in frames, never in time: the same clicks give the same pictures.
+  const double t = double(fly_frame_) / kFlyFrames, a = t * t * (3.0 - 2.0 * t);
+  const Vec2 c0 = 0.5 * (fly_from_.min + fly_from_.max), c1 = 0.5 * (fly_to_.min + fly_to_.max);
+  const Vec2 s0 = fly_from_.max - fly_from_.min, s1 = fly_to_.max - fly_to_.min;
+  // The size changes geometrically, so the zoom looks steady across many orders of magnitude.
+  const double k0 = std::max(s0.x, s0.y), k1 = std::max(s1.x, s1.y);
+  const double k = k0 * std::pow(k1 / k0, a);
+  const Vec2 c = c0 + (c1 - c0) * a;
+  const Vec2 half = 0.5 * Vec2{k, k};
+  Box view;
+  view.add(c - half);
+  view.add(c + half);
+  s_.camera.fit(view, s_.canvas, 0.0);
 }
 
 bool Viewer::exportOffsets(const std::string& path) {
@@ -300,7 +415,7 @@ bool Viewer::exportOffsets(const std::string& path) {
 void Viewer::frame() {
   frame_start_ = std::chrono::steady_clock::now();
   s_.hovered_event = -1;  // the event list sets it while a row is under the pointer
-  takeMedialAxis();       // first, so panels and shortcuts of this frame see the newest axis
+  takeResult();           // first, so panels and shortcuts of this frame see the newest results
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 fb{io.DisplaySize.x * io.DisplayFramebufferScale.x,
                 io.DisplaySize.y * io.DisplayFramebufferScale.y};
@@ -312,8 +427,9 @@ void Viewer::frame() {
   if (s_.show_panels) drawPanels();
   canvasInput();
   shortcuts();
-  requestMedialAxis();  // after the panels and shortcuts that change the stage or the parameters
+  requestPipeline();  // after the panels and shortcuts that change the stage or the parameters
   advancePlayback();
+  advanceFlight();
   updateScene();
 }
 
@@ -331,6 +447,9 @@ void Viewer::drawPanels() {
     filePanel(*this);
     stagePanel(*this);
     offsetsPanel(*this);
+    tuningPanel(*this);
+    subdomainsPanel(*this);
+    meshPanel(*this);
     inspectorPanel(*this);
     layersPanel(*this);
     drawPanel(*this);
@@ -469,11 +588,11 @@ void Viewer::updateScene() {
   const double tolerance = 0.25 / scale;  // a quarter pixel
   const bool shapes = rescale || s_.doc.revision != built_doc_;
   if (shapes) {
-    buildShapeLayers(sc, s_.doc.regions, tolerance, s_.curve_tolerance);
+    buildShapeLayers(sc, s_.doc.regions, tolerance, s_.params.prepare.tolerances.curve);
     built_doc_ = s_.doc.revision;
     built_scale_ = scale;
   }
-  const bool stage_rebuilt = updateStageLayers(shapes, tolerance);
+  const bool stage_rebuilt = updateStageLayers(rescale, tolerance);
   const bool picks = shapes || stage_rebuilt;
   if (picks || s_.hovered != built_hover_) buildHighlight(sc, layer::kHover, s_.hovered);
   if (picks || s_.selected != built_selection_) buildHighlight(sc, layer::kSelection, s_.selected);
@@ -514,17 +633,21 @@ void Viewer::updateScene() {
   }
 }
 
-bool Viewer::updateStageLayers(bool rebuild, double tolerance) {
+bool Viewer::updateStageLayers(bool rescaled, double tolerance) {
   Scene& sc = s_.scene;
+  // New results or another stage rebuild everything; a new zoom only what is sampled at the display
+  // tolerance (not the mesh, which is drawn exact).
+  bool fresh = false;
   if (s_.stage != built_stage_) {
     for (const char* name : stageLayers(built_stage_)) sc.clear(name);
     built_stage_ = s_.stage;
-    rebuild = true;
+    fresh = true;
   }
   if (s_.mat_serial != built_mat_) {
     built_mat_ = s_.mat_serial;
-    rebuild = true;
+    fresh = true;
   }
+  bool rebuild = fresh || rescaled;
   const std::vector<MatDomain>& domains = s_.domains();
   switch (s_.stage) {
     case Stage::Shape:
@@ -554,6 +677,17 @@ bool Viewer::updateStageLayers(bool rebuild, double tolerance) {
       break;
     case Stage::Regions:
       if (rebuild) buildRegionLayers(sc, domains, tolerance);
+      break;
+    case Stage::Subdomains:
+      rebuild = rebuild || s_.before_rules != built_before_ || s_.subdomain_coloring != built_coloring_;
+      if (rebuild) buildSubdomainLayers(sc, s_.subdomainDomains(), s_.subdomain_coloring, tolerance);
+      built_before_ = s_.before_rules;
+      built_coloring_ = s_.subdomain_coloring;
+      break;
+    case Stage::Mesh:
+      rebuild = fresh || s_.quality != built_quality_;
+      if (rebuild) s_.mesh_summary = buildMeshLayers(sc, domains, s_.quality);
+      built_quality_ = s_.quality;
       break;
   }
   return rebuild;

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <functional>
+#include <matmesh/mesh_io.hpp>
 #include <matmesh/shape.hpp>
 #include <memory>
 #include <optional>
@@ -19,13 +20,15 @@
 #include <string>
 #include <vector>
 
-#include "app/mat_worker.hpp"
+#include "app/pipeline_worker.hpp"
 #include "app/recent_files.hpp"
 #include "render/renderer.hpp"
 #include "scene/camera.hpp"
 #include "scene/draw_tool.hpp"
+#include "scene/mesh_layers.hpp"
 #include "scene/scene.hpp"
 #include "scene/stage.hpp"
+#include "scene/subdomain_layers.hpp"
 
 namespace matmesh::viewer {
 
@@ -37,7 +40,9 @@ struct ViewerConfig {
   std::string assets_dir;                  // samples for the Samples menu ("" none)
   Stage stage = Stage::Shape;              // the stage shown first
   double offset = -1.0;                    // the first offset distance h; < 0: a third of the largest radius
-  std::function<void()> wake;              // called from the worker thread when a medial axis is ready
+  pipeline::Params params;                 // the first parameters of the pipeline (`until` is the stage's)
+  std::string msh_version = io::MeshWriteOptions{}.msh_version;  // of exported .msh files
+  std::function<void()> wake;  // called from the worker thread when a result is ready
 };
 
 enum class Mode { View, Draw };
@@ -49,6 +54,9 @@ struct Document {
   std::vector<Shape> regions;
   std::vector<std::string> warnings;  // the reader's (dropped elements shorter than the join tolerance, …)
   std::uint64_t revision = 0;         // changes with the regions (the shape layers' dirty flag)
+  /// A file's preparation stage as `open` ran it (null for a drawing): the worker goes on from it, as
+  /// `matmesh mesh` goes on from its own, so an export is the command line's file.
+  std::shared_ptr<const pipeline::Result> prepared;
 };
 
 /// A line for the status bar, by channel (Polyscope's info / warning / error).
@@ -77,17 +85,19 @@ struct ViewerState {
   double grid_spacing = 0.0;  // world units; 0 follows the zoom (autoGridSpacing)
   bool show_grid = false;     // also outside draw mode
 
-  double curve_tolerance = 0.0;  // relative to the diagonal; set from approximate.hpp's default
+  /// The pipeline's parameters as tuned (curve tolerance, threshold angle, the decomposition's rules, the
+  /// mesh's size); `until` is set from the stage shown for each run.
+  pipeline::Params params;
+  std::string msh_version;  // of exported .msh files ("4.1" or "2.2")
 
-  // The medial axis stages. The axis is computed on the worker thread when a stage needs it; until a
-  // newer one arrives the last one stays on show.
+  // The stages after the shape. The pipeline runs on the worker thread up to what the stage shows; until
+  // a newer result arrives the last one stays on show, and a run that fails keeps the last good one.
   Stage stage = Stage::Shape;
-  double threshold_angle_deg = MatParams{}.threshold_angle_deg;
-  std::optional<MatResult> mat;     // the axis on show
-  std::uint64_t mat_serial = 0;     // changes with `mat` (the stage layers' dirty flag)
-  bool mat_busy = false;            // a computation waits or runs
-  std::string mat_error;            // the engine's error for the axis on show, until dismissed
-  std::vector<OffsetEvent> events;  // the offset stages of all domains, by h
+  std::optional<PipelineResult> mat;  // the pipeline's results on show (the medial axis and later)
+  std::uint64_t mat_serial = 0;       // changes with `mat` (the stage layers' dirty flag)
+  bool mat_busy = false;              // a computation waits or runs
+  std::string mat_error;              // the newest run's error (its results may be older), until dismissed
+  std::vector<OffsetEvent> events;    // the offset stages of all domains, by h
   double largest_radius = 0.0;
   double offset_h = -1.0;   // the offset distance; < 0 until an axis arrives
   bool playing = false;     // h advances every frame
@@ -95,11 +105,24 @@ struct ViewerState {
   int contours = 0;         // offset contours at offset_h
   int hovered_event = -1;   // index into events under the pointer in the event list
   std::string mat_svg_path, mat_json_path, offsets_svg_path;  // where the exports write
+  std::string mesh_stem;  // the mesh exports write STEM-mesh.EXT and STEM-coarse.EXT
+
+  // The subdomains stage: the decomposition before the processing rules instead of after, and the fill.
+  bool before_rules = false;
+  SubdomainColoring subdomain_coloring = SubdomainColoring::Sides;
+  double largest_length_scale = 0.0;
+  // The mesh stage: the measure the triangles are coloured by and its summary over the mesh on show.
+  QualityMeasure quality = QualityMeasure::RadiusRatio;
+  MeshSummary mesh_summary;
 
   /// The domains of the axis on show, none without one.
   const std::vector<MatDomain>& domains() const {
     static const std::vector<MatDomain> none;
     return mat ? mat->domains() : none;
+  }
+  /// The domains whose subdomains are on show: before the rules when asked and computed, else domains().
+  const std::vector<MatDomain>& subdomainDomains() const {
+    return before_rules && mat && mat->before ? mat->before->regions : domains();
   }
 
   RecentFiles recent;
@@ -147,7 +170,9 @@ class Viewer {
   void setStage(Stage stage);
   /// The threshold angle TA in degrees (the Stage panel's slider): the next frame asks the worker for
   /// the axis at it; the axis on show stays until that one arrives and replaces it.
-  void setThresholdAngle(double degrees) { s_.threshold_angle_deg = degrees; }
+  void setThresholdAngle(double degrees) { s_.params.mat.threshold_angle_deg = degrees; }
+  /// Every parameter at once (the tuning sliders); the next frame reruns from the first stage changed.
+  void setParams(const pipeline::Params& params) { s_.params = params; }
   /// Moves h to the previous or next offset stage's distance.
   void stepEvent(bool forward);
   /// Plays the grass-fire from h (from 0 when h is at the end), or pauses it.
@@ -156,10 +181,16 @@ class Viewer {
   bool exportMedialAxis(const std::string& path);
   /// The shape and its offset contours at the current h as an SVG picture.
   bool exportOffsets(const std::string& path);
-  /// Blocks until the medial axis worker is idle (headless frames wait so pictures are reproducible).
-  void waitForMedialAxis() { worker_.wait(); }
+  /// The fine mesh (or the coarse one) of every region with the parameters as tuned, in the format of the
+  /// path's extension, as `matmesh mesh INPUT -o PATH` with the same options writes it (the same run
+  /// from the same preparation, the same writer and options). Computes what the result on show lacks.
+  bool exportMesh(const std::string& path, bool coarse);
+  /// Moves the view over a few frames to show the triangle (the worst triangles list).
+  void flyTo(const PickId& triangle);
+  /// Blocks until the pipeline worker is idle (headless frames wait so pictures are reproducible).
+  void waitForPipeline() { worker_.wait(); }
   /// Frames should come without waiting for input: playing, or a medial axis on its way.
-  bool animating() const { return s_.playing || s_.mat_busy; }
+  bool animating() const { return s_.playing || s_.mat_busy || fly_frame_ < kFlyFrames; }
   void post(Message::Level level, std::string text);
 
   /// Names given in config.hidden_layers that matched no layer so far.
@@ -178,11 +209,15 @@ class Viewer {
   void shortcuts();
   void updateScene();
   /// Rebuilds the current stage's layers when their inputs changed; true when they were rebuilt.
-  bool updateStageLayers(bool rebuild, double tolerance);
-  /// Shows a finished medial axis of the current document.
-  void takeMedialAxis();
-  /// Asks the worker for the axis when the stage needs one and the document or a parameter changed.
-  void requestMedialAxis();
+  bool updateStageLayers(bool rescaled, double tolerance);
+  /// Shows a finished result of the current document.
+  void takeResult();
+  /// Asks the worker for a run when the stage needs one and the document or a parameter changed.
+  void requestPipeline();
+  /// The request for a run up to `until` with the parameters as tuned.
+  PipelineRequest request(pipeline::Stage until) const;
+  /// The view's next step towards a triangle flown to.
+  void advanceFlight();
   /// Playback: h moves one step per frame.
   void advancePlayback();
   void fitNow();
@@ -191,10 +226,15 @@ class Viewer {
 
   ViewerState s_;
   std::unique_ptr<Renderer> renderer_;
-  MatWorker worker_;
+  PipelineWorker worker_;
   // What the worker was last asked for.
   std::uint64_t asked_revision_ = 0;
-  double asked_tolerance_ = -1.0, asked_angle_ = -1.0;
+  std::optional<pipeline::Params> asked_params_;
+  bool asked_before_ = false;
+  // A flight to a triangle: from the box on show to the target's, over kFlyFrames frames.
+  static constexpr int kFlyFrames = 12;
+  int fly_frame_ = kFlyFrames;
+  Box fly_from_, fly_to_;
   std::set<std::string> pending_hidden_;
   std::optional<std::string> screenshot_request_;
   bool fit_pending_ = true;
@@ -212,6 +252,9 @@ class Viewer {
   Mode built_mode_ = Mode::View;
   Stage built_stage_ = Stage::Shape;
   std::uint64_t built_mat_ = 0;
+  bool built_before_ = false;
+  SubdomainColoring built_coloring_ = SubdomainColoring::Sides;
+  QualityMeasure built_quality_ = QualityMeasure::RadiusRatio;
   double built_h_ = -1.0;
   int built_event_ = -1;
   PickId built_disc_id_;

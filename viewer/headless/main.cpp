@@ -1,7 +1,9 @@
-// matmesh-viewer-headless: `matmesh-viewer --headless --screenshot OUT.png [--size WxH] [--stage S]
-// [--offset H] INPUT` renders the viewer's picture with OSMesa and no window system (matmesh-viewer execs
-// this binary for --headless; see app/main_window.cpp for why there are two). Exit codes as the CLI's: 0
-// written, 1 bad input (one line "error: FILE: what, where") or a failed render, 2 bad usage.
+// matmesh-viewer-headless: `matmesh-viewer --headless [--screenshot OUT.png] [--size WxH] [--stage S]
+// [--offset H] [mesh options of `matmesh mesh`] [--export-mesh OUT.msh|…] INPUT` renders the viewer's
+// picture with OSMesa and no window system, and exports the mesh as the window's File menu does
+// (matmesh-viewer execs this binary for --headless; see app/main_window.cpp for why there are two). Exit
+// codes as the CLI's: 0 written, 1 bad input (one line "error: FILE: what, where") or a failed render or
+// export, 2 bad usage.
 #include <cstdlib>
 #include <iostream>
 #include <matmesh/io.hpp>
@@ -21,8 +23,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
-  if (o.screenshot.empty()) {
-    std::cerr << "matmesh-viewer --headless: --screenshot OUT.png is required (there is no window to show)\n";
+  if (o.screenshot.empty() && o.export_mesh.empty()) {
+    std::cerr
+        << "matmesh-viewer --headless: --screenshot OUT.png or --export-mesh OUT is required (there is no "
+           "window to show)\n";
     return 2;
   }
   ShotOptions shot_options;
@@ -34,6 +38,10 @@ int main(int argc, char** argv) {
   shot_options.hidden_layers = o.hidden;
   shot_options.stage = parseStage(o.stage).value_or(Stage::Shape);  // CLI11 checked the name
   shot_options.offset = o.offset;
+  shot_options.params = o.params;
+  shot_options.msh_version = o.msh_version;
+  shot_options.export_mesh = o.export_mesh;
+  shot_options.coarse = o.coarse;
   shot_options.assets_dir = MATMESH_ASSETS_DIR;
   if (const char* assets = std::getenv("MATMESH_ASSETS"); assets && *assets) shot_options.assets_dir = assets;
   if (shot_options.input.empty()) {
@@ -52,7 +60,11 @@ int main(int argc, char** argv) {
                 << "\"\n";
       return 2;
     }
-    writePng(shot.image, o.screenshot);
+    if (!shot.export_error.empty()) {
+      std::cerr << "error: " << shot.export_error << "\n";
+      return 1;
+    }
+    if (!o.screenshot.empty()) writePng(shot.image, o.screenshot);
     if (o.timing)
       std::cout << o.width << "x" << o.height << ": first frame " << shot.first_frame_ms << " ms, steady "
                 << shot.steady_frame_ms << " ms/frame over " << o.frames - 1 << " frames\n";

@@ -19,6 +19,8 @@ ViewerConfig configOf(const ShotOptions& o) {
   config.assets_dir = o.assets_dir;
   config.stage = o.stage;
   config.offset = o.offset;
+  config.params = o.params;
+  config.msh_version = o.msh_version;
   return config;
 }
 

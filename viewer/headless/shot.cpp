@@ -14,7 +14,7 @@ Shot renderShot(const ShotOptions& o) {
   double later_ms = 0.0;
   const int frames = o.script.empty() ? o.frames : std::max(o.frames, int(o.script.size()) + 3);
   for (int frame = 0; frame < frames; ++frame) {
-    if (frame > 0) session.viewer().waitForMedialAxis();
+    if (frame > 0) session.viewer().waitForPipeline();
     const auto t0 = std::chrono::steady_clock::now();
     FrameInput in;
     if (frame >= 1 && size_t(frame - 1) < o.script.size())
@@ -42,6 +42,9 @@ Shot renderShot(const ShotOptions& o) {
   shot.mat_error = s.mat_error;
   shot.offset_h = s.offset_h;
   shot.contours = s.contours;
+  shot.mesh_summary = s.mesh_summary;
+  if (!o.export_mesh.empty() && !session.viewer().exportMesh(o.export_mesh, o.coarse))
+    shot.export_error = s.message.text;
   const auto& unknown = session.viewer().pendingHiddenLayers();
   shot.unknown_layers.assign(unknown.begin(), unknown.end());
   return shot;

@@ -3,6 +3,8 @@
 // matmesh-viewer-headless and, in process, by the golden-image tests.
 #pragma once
 
+#include <matmesh/mesh_io.hpp>
+#include <matmesh/pipeline.hpp>
 #include <matmesh/shape.hpp>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "scene/camera.hpp"
 #include "scene/draft.hpp"
 #include "scene/mat_domain.hpp"
+#include "scene/mesh_layers.hpp"
 #include "scene/scene.hpp"
 #include "scene/stage.hpp"
 
@@ -39,6 +42,10 @@ struct ShotOptions {
   bool draw_mode = false;                  // start in draw mode on a new drawing
   Stage stage = Stage::Shape;              // the stage shown
   double offset = -1.0;                    // h of the offsets stage; < 0: a third of the largest radius
+  pipeline::Params params;                 // the pipeline's parameters (the mesh options)
+  std::string msh_version = io::MeshWriteOptions{}.msh_version;
+  std::string export_mesh;  // after the frames, File > Export the mesh to this file ("" none)
+  bool coarse = false;      // export the coarse mesh instead
 };
 
 struct Shot {
@@ -56,11 +63,14 @@ struct Shot {
   std::string mat_error;
   double offset_h = -1.0;
   int contours = 0;
+  MeshSummary mesh_summary;  // the mesh stage's
+  std::string export_error;  // the export's error line when it failed ("" when written or not asked)
 };
 
-/// Renders `frames` frames and captures the last. Before every frame it waits for the medial axis
-/// worker, so the stages' pictures do not depend on the machine's speed. Throws io::Error when the input does
-/// not load (its message is the reader's), std::runtime_error when OSMesa or a shader fails.
+/// Renders `frames` frames and captures the last, then exports the mesh when asked. Before every frame it
+/// waits for the pipeline worker, so the stages' pictures do not depend on the machine's speed. Throws
+/// io::Error when the input does not load (its message is the reader's), std::runtime_error when OSMesa or a
+/// shader fails.
 Shot renderShot(const ShotOptions& options);
 
 }  // namespace matmesh::viewer

@@ -1,8 +1,9 @@
 // The Inspector section: a summary of the regions, the hovered (else the selected) boundary element
 // with its ids, kind, end points and, for arcs, centre, radius and sweep, or medial axis item (MA
 // branch or Voronoi edge, branch point, Voronoi region) with its ids, radius and the MAT elements
-// involved; and the list of every element, where hovering a row highlights the element in the canvas
-// (ImGui's Metrics window does the same).
+// involved, or subdomain (its element, MA branch, sides, length scale and the rules that changed it), or
+// mesh triangle (its quality, subdomain and element); and the list of every element, where hovering a row
+// highlights the element in the canvas (ImGui's Metrics window does the same).
 #include <imgui.h>
 
 #include <string>
@@ -10,6 +11,7 @@
 #include "app/viewer.hpp"
 #include "panels/panels.hpp"
 #include "scene/mat_domain.hpp"
+#include "scene/mesh_layers.hpp"
 #include "scene/shape_layers.hpp"
 
 namespace matmesh::viewer {
@@ -98,6 +100,37 @@ bool describeMat(const std::vector<MatDomain>& domains, const PickId& id) {
   return false;
 }
 
+bool describeSubdomain(const std::vector<MatDomain>& domains, const PickId& id, bool before_rules) {
+  const Subdomain* s = findSubdomain(domains, id);
+  if (!s) return false;
+  ImGui::Text("%d-sided subdomain %d of region %d%s", s->sides, id.index, id.region + 1,
+              before_rules ? " (before the rules)" : "");
+  const MedialAxis& m = domains[size_t(id.region)].axis;
+  ImGui::Text("far side on %s %d",
+              s->branch >= 0 && m.branches[size_t(s->branch)].voronoi_edge ? "Voronoi edge" : "MA branch",
+              s->branch);
+  ImGui::Text("length scale %.6g", s->length_scale);
+  ImGui::Text("neighbours %s", ids(SmallInts(s->neighbours.begin(), s->neighbours.end())).c_str());
+  if (s->rules == 0) ImGui::TextDisabled("no processing rule changed it");
+  for (unsigned bits = s->rules; bits; bits &= bits - 1)
+    ImGui::BulletText("rule: %s", ruleName(Rule(bits & ~(bits - 1))));
+  describeElements(m, {s->element});
+  return true;
+}
+
+bool describeTriangle(const std::vector<MatDomain>& domains, const PickId& id) {
+  const auto t = findTriangle(domains, id);
+  if (!t) return false;
+  const Mesh& mesh = domains[size_t(id.region)].mesh;
+  const TriangleQuality q = triangleQuality((*t)[0], (*t)[1], (*t)[2]);
+  ImGui::Text("triangle %d of region %d", id.index, id.region + 1);
+  ImGui::Text("radius ratio %.4g, min angle %.4g deg", q.radius_ratio, q.min_angle_deg);
+  ImGui::Text("subdomain %d", mesh.triangle_subdomain[size_t(id.index)]);
+  for (int c = 0; c < 3; ++c) point(c == 0 ? "corner" : "", (*t)[size_t(c)]);
+  describeElements(domains[size_t(id.region)].axis, {mesh.triangle_element[size_t(id.index)]});
+  return true;
+}
+
 }  // namespace
 
 void inspectorPanel(Viewer& v) {
@@ -123,7 +156,8 @@ void inspectorPanel(Viewer& v) {
     describe(*e, shown);
   } else if (findAxis(domains, shown)) {
     ImGui::TextDisabled("%s", s.hovered ? "under the pointer" : "selected (Esc clears)");
-    describeMat(domains, shown);
+    if (!describeMat(domains, shown) && !describeSubdomain(s.subdomainDomains(), shown, s.before_rules))
+      describeTriangle(domains, shown);
   } else {
     ImGui::TextDisabled(needsMedialAxis(s.stage) ? "hover or click an element, branch, branch point or region"
                                                  : "hover or click a boundary element");

@@ -1,4 +1,5 @@
-// The main menu bar: File (open, samples, recent, save, export), View (and the stage), Draw and Help.
+// The main menu bar: File (open, samples, recent, save, export: pictures, the medial axis, the mesh and
+// the coarse mesh in every format `matmesh mesh` writes), View (and the stage), Draw and Help.
 #include <imgui.h>
 
 #include <filesystem>
@@ -36,6 +37,14 @@ float menuBar(Viewer& v) {
       v.exportMedialAxis(s.mat_json_path);
     if (ImGui::MenuItem("Export offset contours at h as SVG", nullptr, false, s.mat.has_value()))
       v.exportOffsets(s.offsets_svg_path);
+    for (const bool coarse : {false, true}) {
+      if (!ImGui::BeginMenu(coarse ? "Export coarse mesh" : "Export mesh", !s.doc.regions.empty())) continue;
+      for (const char* ext : {".msh", ".vtu", ".obj", ".node", ".svg", ".json"}) {
+        const std::string path = s.mesh_stem + (coarse ? "-coarse" : "-mesh") + ext;
+        if (ImGui::MenuItem(path.c_str())) v.exportMesh(path, coarse);
+      }
+      ImGui::EndMenu();
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quit = true;
     ImGui::EndMenu();
@@ -47,8 +56,8 @@ float menuBar(Viewer& v) {
     ImGui::MenuItem("Panels", "Tab", &s.show_panels);
     ImGui::MenuItem("Grid", nullptr, &s.show_grid);
     ImGui::Separator();
-    const char* labels[] = {"Shape", "Offsets", "Medial axis", "Regions"};
-    const char* keys[] = {"1", "2", "3", "4"};
+    const char* labels[] = {"Shape", "Offsets", "Medial axis", "Regions", "Subdomains", "Mesh"};
+    const char* keys[] = {"1", "2", "3", "4", "5", "6"};
     for (Stage st : kAllStages)
       if (ImGui::MenuItem(labels[int(st)], keys[int(st)], s.stage == st)) v.setStage(st);
     ImGui::EndMenu();

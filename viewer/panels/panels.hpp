@@ -1,6 +1,7 @@
 // The Dear ImGui panels, one a file (Tracy's TracyView_*.cpp): each is a function of the viewer's state
-// that draws itself and calls the viewer's commands. The side panel stacks File, Stage, Offsets,
-// Inspector, Layers and Draw as collapsing sections; the menu bar, the status bar, the help window and
+// that draws itself and calls the viewer's commands. The side panel stacks File, Stage, Offsets, Tuning,
+// Subdomains, Mesh, Inspector, Layers and Draw as collapsing sections (a stage's own only while it is
+// shown); the menu bar, the status bar, the help window and
 // the message banner stand alone. A stage adds its own panel file here.
 #pragma once
 
@@ -27,6 +28,12 @@ void drawPanel(Viewer& v);
 void stagePanel(Viewer& v);
 /// Offsets section (offsets stage): the offset distance, playback, events.
 void offsetsPanel(Viewer& v);
+/// Tuning section (subdomains and mesh stages): the processing rules' and the mesh's parameters.
+void tuningPanel(Viewer& v);
+/// Subdomains section: fill by sides or length scale, before or after the rules, the rules' legend.
+void subdomainsPanel(Viewer& v);
+/// Mesh section: the quality measure and its colour bar, histogram, and the worst triangles.
+void meshPanel(Viewer& v);
 /// The shortcuts window (F1).
 void helpPanel(Viewer& v);
 /// Messages over the canvas: the reader's error for a file that failed, the medial axis engine's, the

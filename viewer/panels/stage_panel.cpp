@@ -1,4 +1,5 @@
-// The Stage section: which stage is shown (shape, offsets, medial axis, regions; keys 1 to 4), the
+// The Stage section: which stage is shown (shape, offsets, medial axis, regions, subdomains, mesh; keys
+// 1 to 6), the
 // medial axis parameters (threshold angle TA, paper 3.2, and the curve tolerance of the line and arc
 // approximation) whose change re-runs the axis on the worker thread, a busy indicator and the time the
 // last run took, and in the mat stage the legend of branch point kinds and the radius colour bar.
@@ -8,12 +9,11 @@
 
 #include "app/viewer.hpp"
 #include "panels/panels.hpp"
+#include "panels/widgets.hpp"
 #include "scene/mat_layers.hpp"
 
 namespace matmesh::viewer {
 namespace {
-
-ImU32 toU32(Color c) { return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, c.a}); }
 
 // A marker glyph in the text line, the shape and colour the canvas uses.
 void legendMarker(MarkerShape shape, Color c) {
@@ -51,23 +51,9 @@ void legend(Viewer& v) {
   }
   // The radius colour bar, 0 to the largest radius.
   ImGui::TextUnformatted("MA branches by radius r");
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetTextLineHeight();
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  constexpr int kSteps = 24;
-  for (int i = 0; i < kSteps; ++i) {
-    const float x0 = p.x + w * i / kSteps, x1 = p.x + w * (i + 1) / kSteps;
-    dl->AddRectFilledMultiColor({x0, p.y}, {x1, p.y + h}, toU32(radiusColor(double(i) / kSteps)),
-                                toU32(radiusColor(double(i + 1) / kSteps)),
-                                toU32(radiusColor(double(i + 1) / kSteps)),
-                                toU32(radiusColor(double(i) / kSteps)));
-  }
-  ImGui::Dummy({w, h});
-  ImGui::Text("0");
   char right[32];
   std::snprintf(right, sizeof right, "%.4g", s.largest_radius);
-  ImGui::SameLine(ImGui::GetContentRegionMax().x - ImGui::CalcTextSize(right).x);
-  ImGui::TextUnformatted(right);
+  colorBar(radiusColor, "0", right);
 }
 
 }  // namespace
@@ -75,29 +61,29 @@ void legend(Viewer& v) {
 void stagePanel(Viewer& v) {
   ViewerState& s = v.state();
   if (!ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const char* labels[] = {"Shape", "Offsets", "Axis", "Regions"};
+  const char* labels[] = {"Shape", "Offsets", "Axis", "Regions", "Subdomains", "Mesh"};
   for (Stage st : kAllStages) {
-    if (st != Stage::Shape) ImGui::SameLine();
+    if (st != Stage::Shape && st != Stage::Subdomains) ImGui::SameLine();
     if (ImGui::RadioButton(labels[int(st)], s.stage == st)) v.setStage(st);
   }
   if (!needsMedialAxis(s.stage)) return;
 
   ImGui::PushItemWidth(-ImGui::CalcTextSize("curve tolerance").x - ImGui::GetStyle().ItemInnerSpacing.x);
-  float angle = float(s.threshold_angle_deg);
+  float angle = float(s.params.mat.threshold_angle_deg);
   if (ImGui::SliderFloat("threshold angle", &angle, 90.0f, 180.0f, "%.1f deg")) v.setThresholdAngle(angle);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("A convex vertex up to this material angle gets an MA branch (paper 3.2)");
-  float tolerance = float(s.curve_tolerance);
+  float tolerance = float(s.params.prepare.tolerances.curve);
   if (ImGui::SliderFloat("curve tolerance", &tolerance, 1e-6f, 1e-2f, "%.1e", ImGuiSliderFlags_Logarithmic))
-    s.curve_tolerance = tolerance;
+    s.params.prepare.tolerances.curve = tolerance;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Line and arc approximation of curves, of the diagonal");
   ImGui::PopItemWidth();
   if (s.mat_busy) {
     static const char* kSpin[] = {"|", "/", "-", "\\"};
-    ImGui::TextColored({1.0f, 0.8f, 0.3f, 1.0f}, "%s computing the medial axis...",
-                       kSpin[int(ImGui::GetTime() * 8.0) % 4]);
+    ImGui::TextColored({1.0f, 0.8f, 0.3f, 1.0f}, "%s computing...", kSpin[int(ImGui::GetTime() * 8.0) % 4]);
   } else if (s.mat) {
-    ImGui::TextDisabled("computed in %.1f ms (TA %.1f deg)", s.mat->ms, s.mat->threshold_angle_deg);
+    ImGui::TextDisabled("computed in %.1f ms (TA %.1f deg)", s.mat->ms,
+                        s.mat->params().mat.threshold_angle_deg);
   }
   if (s.stage == Stage::Mat && s.mat) legend(v);
 }

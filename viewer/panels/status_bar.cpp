@@ -1,5 +1,6 @@
-// The status line: pointer coordinates in world units, zoom, what is shown, frame time, whether the
-// medial axis is being computed, last message (which says how long the last axis took).
+// The status line: pointer coordinates in world units, zoom, what is shown, frame time, in the mesh stage
+// the counts and the quality's minimum, maximum and mean, whether the pipeline is running, last message
+// (which says how long the last run took).
 #include <imgui.h>
 
 #include "app/viewer.hpp"
@@ -29,9 +30,14 @@ float statusBar(Viewer& v) {
                 s.doc.name.empty() ? "(nothing open)" : s.doc.name.c_str());
     ImGui::SameLine(0, 24);
     ImGui::Text("%.1f ms", s.frame_ms);
+    if (const MeshSummary& m = s.mesh_summary; s.stage == Stage::Mesh && m.triangles > 0) {
+      ImGui::SameLine(0, 24);
+      ImGui::Text("%zu triangles, %zu nodes; %s min %.3g max %.3g mean %.3g", m.triangles, m.nodes,
+                  qualityName(m.measure), m.min, m.max, m.mean);
+    }
     if (s.mat_busy) {
       ImGui::SameLine(0, 24);
-      ImGui::TextColored({1.0f, 0.8f, 0.3f, 1.0f}, "computing the medial axis...");
+      ImGui::TextColored({1.0f, 0.8f, 0.3f, 1.0f}, "computing...");
     }
     if (!s.message.text.empty()) {
       ImGui::SameLine(0, 24);
