@@ -7,6 +7,7 @@
 #                                  MATMESH_UPDATE_GOLDENS=1 ctest --test-dir build -R golden
 #   viewer-window-smoke          the real GLFW window under Xvfb (skipped when xvfb-run is missing)
 #   viewer-no-display, viewer-headless-*  the command line's contracts
+#   viewer-export-equals-cli-*   --export-mesh (File > Export) byte-identical to `matmesh mesh`
 file(GLOB SCENE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene_*.cpp)
 add_executable(matmesh-viewer-scene-tests ${SCENE_TEST_SOURCES})
 target_link_libraries(matmesh-viewer-scene-tests PRIVATE matmesh_scene doctest::doctest)
@@ -18,7 +19,7 @@ target_link_libraries(matmesh_image_compare PUBLIC matmesh_render)
 
 # OSMesa only, never libGL (TOOLCHAIN.md): matmesh_headless brings libOSMesa.
 add_executable(matmesh-viewer-golden-tests golden_test.cpp stage_golden_test.cpp mat_stage_test.cpp
-  worker_test.cpp export_test.cpp scene_main.cpp)
+  mesh_stage_test.cpp worker_test.cpp export_test.cpp scene_main.cpp)
 target_link_libraries(matmesh-viewer-golden-tests PRIVATE
   matmesh_headless matmesh_image_compare doctest::doctest)
 target_compile_definitions(matmesh-viewer-golden-tests PRIVATE
@@ -59,6 +60,18 @@ add_test(NAME viewer-headless-bad-stage
          COMMAND sh -c "\"$0\" --headless --stage strips --screenshot never.png \"$1\" 2>&1; echo exit=$?"
                  $<TARGET_FILE:matmesh-viewer> ${SAMPLE})
 set_tests_properties(viewer-headless-bad-stage PROPERTIES PASS_REGULAR_EXPRESSION "--stage.*\nexit=2")
+# File > Export as the command line writes it: the same options give the same bytes, fine and coarse.
+foreach(ext msh vtu svg)
+  add_test(NAME viewer-export-equals-cli-${ext}
+           COMMAND sh -c "set -e; o='--threshold-angle 160 --max-aspect 4 --short-branch 0.3 --size 0.4 --max-size 3 --smooth 2'; rm -f \"$3\".viewer.$4 \"$3\".cli.$4; \"$0\" --headless $o --export-mesh \"$3\".viewer.$4 \"$2\"; \"$1\" mesh \"$2\" -o \"$3\".cli.$4 $o; cmp \"$3\".viewer.$4 \"$3\".cli.$4"
+                   $<TARGET_FILE:matmesh-viewer> $<TARGET_FILE:matmesh-cli> ${PROJECT_SOURCE_DIR}/assets/cam.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/export-cam ${ext})
+  set_tests_properties(viewer-export-equals-cli-${ext} PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
+endforeach()
+add_test(NAME viewer-export-equals-cli-coarse
+         COMMAND sh -c "set -e; rm -f \"$3\".viewer.msh \"$3\".cli.msh; \"$0\" --headless --coarse --msh-version 2.2 --export-mesh \"$3\".viewer.msh \"$2\"; \"$1\" mesh \"$2\" -o \"$3\".cli.msh --coarse --msh-version 2.2; cmp \"$3\".viewer.msh \"$3\".cli.msh"
+                 $<TARGET_FILE:matmesh-viewer> $<TARGET_FILE:matmesh-cli> ${SAMPLE} ${CMAKE_CURRENT_BINARY_DIR}/export-plate-coarse)
+set_tests_properties(viewer-export-equals-cli-coarse PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
 # A file that does not load: exit code 1 and the reader's one-line error, no picture written.
 add_test(NAME viewer-headless-bad-input
          COMMAND sh -c "rm -f \"$1\"; \"$0\" --headless --screenshot \"$1\" \"$2\" 2>&1; echo exit=$?; [ ! -e \"$1\" ] || echo written"

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Smoke test of the real window: matmesh-viewer under Xvfb renders a few frames of a sample with its
 # panels and writes a screenshot; then, canvas only, its picture must match the headless binary's of
-# the same input at the same size, for the shape and every medial axis stage (TOOLCHAIN.md: GLX under Xvfb and OSMesa draw the same; the panels'
+# the same input at the same size, for the shape and every later stage (TOOLCHAIN.md: GLX under Xvfb and OSMesa draw the same; the panels'
 # status line holds timings, so it cannot be compared). Exit 77 (CTest: skipped) without xvfb-run.
 # Usage: window_smoke.sh VIEWER IMAGE_DIFF INPUT OUT_DIR
 set -u
@@ -26,7 +26,7 @@ env -u DISPLAY "$viewer" --headless --no-panels --size 1024x640 --frames 4 --scr
 # The medial axis stages: the window computes the axis on its worker thread and waits for it before a
 # screenshot, so its picture of each stage matches the headless one too. Xvfb's pointer rests in the
 # middle of the screen, over a pickable region: the hover overlay is hidden for the comparison.
-for stage in offsets mat regions; do
+for stage in offsets mat regions subdomains mesh; do
   run_window --stage "$stage" --screenshot "$out/window-ui-$stage.png" ||
     { echo "FAIL: the window did not render the $stage stage"; exit 1; }
   run_window --stage "$stage" --no-panels --hide Hover --screenshot "$out/window-$stage.png" ||
