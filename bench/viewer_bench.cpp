@@ -1,6 +1,8 @@
 // matmesh-bench-viewer: the viewer's speed on the OSMesa software rasteriser (llvmpipe), with no X
-// server (issue 4): frames per second of every stage of the largest shipped sample, and the latency
-// from a new threshold angle to the picture of the new medial axis on the largest glyph.
+// server (issues 4 and 21): frames per second of every stage of the largest shipped sample, of the mesh
+// stage with about 200,000 triangles (the sample with a small --max-size), and the latency from a new
+// threshold angle to the picture of the new medial axis, and from a new size factor (the Tuning slider)
+// to the picture of the new mesh, on the largest glyph.
 //
 // Everything runs through the viewer's own code (headless/session.hpp): a frame is what the window
 // draws — ImGui's new frame, Viewer::frame (panels, picking, rebuilding the layers whose inputs
@@ -109,7 +111,8 @@ struct Settings {
   int runs = 7;
   int changes = 12;  // threshold angle changes
   std::string sample, glyph;
-  std::vector<std::string> stages{"shape", "offsets", "mat", "regions"};
+  std::vector<std::string> stages{"shape", "offsets", "mat", "regions", "subdomains", "mesh"};
+  double large_max_size = 0.025;  // --max-size of the large mesh (about 200,000 triangles on plate.json)
 };
 
 ShotOptions sessionOptions(const Settings& st, const std::string& input, Stage stage) {
@@ -130,7 +133,7 @@ void warmUp(HeadlessSession& session) {
     session.frame();
   }
   const ViewerState& s = session.state();
-  if (!s.mat_error.empty()) throw std::runtime_error("medial axis: " + s.mat_error);
+  if (!s.mat_error.empty()) throw std::runtime_error(std::string(stageName(s.stage)) + ": " + s.mat_error);
   const std::vector<const char*> layers = stageLayers(s.stage);
   if (!layers.empty() && std::none_of(layers.begin(), layers.end(), [&](const char* name) {
         const Layer* l = s.scene.find(name);
@@ -183,36 +186,47 @@ struct LatencyRow {
   int frames = 0;  // frames drawn while waiting, over all changes
 };
 
-// From setThresholdAngle (what the Stage panel's slider calls) to the end of the frame that draws the
-// new axis; frames run back to back meanwhile, as the window's loop does while an axis is on its way.
-LatencyRow timeThresholdChanges(HeadlessSession& session, const Settings& st, const char* stage) {
-  const double angles[] = {150, 180, 120, 170, 135, 160, 100, 175, 140, 165, 110, 155};
-  LatencyRow row{stage, {}, {}, {}, 0};
+// From a parameter's change (what a slider calls) to the end of the frame that draws its result; frames
+// run back to back meanwhile, as the window's loop does while a result is on its way. `param` names the
+// parameter in the tuned and in the shown parameters, `values` what it takes in turn.
+LatencyRow timeChanges(HeadlessSession& session, const Settings& st, const std::string& label,
+                       double& (*param)(pipeline::Params&), const std::vector<double>& values) {
+  LatencyRow row{label, {}, {}, {}, 0};
   ViewerState& s = session.viewer().state();
   for (int c = 0; c < st.changes; ++c) {
-    double ta = angles[size_t(c) % std::size(angles)];
-    if (ta == s.params.mat.threshold_angle_deg) ta += 1.0;
+    double v = values[size_t(c) % values.size()];
+    if (v == param(s.params)) v *= 1.01;
+    pipeline::Params p = s.params;
+    param(p) = v;
     const auto t0 = Clock::now();
-    session.viewer().setThresholdAngle(ta);
+    session.viewer().setParams(p);
     auto frame_start = t0;
+    auto shown = [&] {
+      pipeline::Params q = s.mat->params();
+      return param(q);
+    };
     do {
       frame_start = Clock::now();
       session.frame();
       ++row.frames;
-      if (msSince(t0) > 60000.0) throw std::runtime_error("no medial axis after 60 s");
-    } while (!s.mat || s.mat->params().mat.threshold_angle_deg != ta);
+      if (msSince(t0) > 60000.0) throw std::runtime_error("no result after 60 s");
+    } while (!s.mat || shown() != v);
     row.total_ms.push_back(msSince(t0));
     row.compute_ms.push_back(s.mat->ms);
     row.last_frame_ms.push_back(msSince(frame_start));
-    if (!s.mat_error.empty()) throw std::runtime_error("medial axis: " + s.mat_error);
+    if (!s.mat_error.empty()) throw std::runtime_error(label + ": " + s.mat_error);
     for (int i = 0; i < 3; ++i) session.frame();  // settle, untimed
   }
   return row;
 }
 
+double& thresholdAngle(pipeline::Params& p) { return p.mat.threshold_angle_deg; }
+double& sizeFactor(pipeline::Params& p) { return p.mesh.size; }
+
 std::string report(const Settings& st, const std::string& why_sample, const std::string& why_glyph,
                    const std::vector<FrameRow>& frames, double readback_ms,
-                   const std::vector<LatencyRow>& latency, const std::string& machine) {
+                   const std::vector<LatencyRow>& latency, const std::string& large,
+                   const std::string& machine) {
   std::ostringstream out;
   out << "## Frames per second, " << name(st.sample) << "\n\n"
       << "| stage | pointer | ms/frame (median) | fps | runs: min – max ms/frame | CPU ms/frame |\n"
@@ -239,17 +253,21 @@ std::string report(const Settings& st, const std::string& why_sample, const std:
        << "position every frame (picking, hover highlight, the mat stage's maximal disc); `playing` the "
        << "offsets playback, the contours rebuilt every frame (the grass-fire from 0 to the largest "
        << "radius in one run)\n"
-       << machine
+       << machine << "- `mesh (large)`: " << large << "\n"
        << "- issue 4's targets: at least 30 fps in the mat and regions stages; under 100 ms from a new "
-       << "threshold angle to its picture\n";
+       << "threshold angle to its picture; issue 21's: at least 30 fps with 200,000 triangles, under 100 ms "
+       << "from a slider change to the new mesh of a glyph\n";
   std::ostringstream lat;
-  lat << "## Threshold angle to picture, " << name(st.glyph) << "\n\nLatency on `" << name(st.glyph) << "`, "
-      << why_glyph << ": from setThresholdAngle (the Stage panel slider's call) to the end of the frame that "
-      << "draws the new axis, over " << st.changes << " changes of TA; `compute` is the worker's "
-      << "(the pipeline rerun from the medial axis stage, on its own thread while frames go on), "
-      << "`last frame` the frame that takes the new axis, rebuilds the stage's layers and draws them.\n\n"
-      << "| stage | latency median ms | max ms | compute median ms | last frame median ms | frames per "
-         "change |\n"
+  lat << "## Slider to picture, " << name(st.glyph) << "\n\nLatency on `" << name(st.glyph) << "`, "
+      << why_glyph
+      << ": from the slider's call (a new threshold angle TA, or a new size factor F) to the end "
+      << "of the frame that draws the result, over " << st.changes << " changes each; `compute` is the "
+      << "worker's (the pipeline rerun from the stage the parameter belongs to: the medial axis for TA, the "
+      << "mesh for F; on its own thread while frames go on), `last frame` the frame that takes the result, "
+      << "rebuilds the stage's layers and draws them.\n\n"
+      << "| stage, parameter | latency median ms | max ms | compute median ms | last frame median ms | "
+         "frames "
+         "per change |\n"
       << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
   for (const LatencyRow& r : latency)
     lat << "| " << r.stage << " | " << fmt("%.1f", median(r.total_ms)) << " | "
@@ -278,9 +296,12 @@ int main(int argc, char** argv) {
   cli.add_option("--changes", st.changes, "threshold angle changes")->check(CLI::PositiveNumber);
   cli.add_option("--sample", st.sample, "shape for the frame rates (default: the largest in assets/)");
   cli.add_option("--glyph", st.glyph, "shape for the latency (default: the largest tests/data/svg/glyph_*)");
-  cli.add_option("--stages", st.stages, "stages to time (latency: mat and regions only)")
+  cli.add_option("--stages", st.stages, "stages to time (latency: mat, regions and mesh only)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"shape", "offsets", "mat", "regions"}));
+      ->check(CLI::IsMember({"shape", "offsets", "mat", "regions", "subdomains", "mesh"}));
+  cli.add_option("--large-max-size", st.large_max_size, "--max-size of the large mesh stage row (0: no row)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cli.add_option("--out", out_dir, "where viewer.md is written");
   cli.add_flag("--no-write", no_write, "print only");
   CLI11_PARSE(cli, argc, argv);
@@ -318,12 +339,30 @@ int main(int argc, char** argv) {
         frames.push_back(timeFrames(session, st, "offsets", "playing", false, true));
       std::cerr << stageName(stage) << " done\n";
     }
+    std::string large = "not run";
+    if (chosen(Stage::Mesh) && st.large_max_size > 0) {
+      ShotOptions o = sessionOptions(st, st.sample, Stage::Mesh);
+      o.params.mesh.max_size = st.large_max_size;
+      HeadlessSession session(o);
+      warmUp(session);
+      const MeshSummary& m = session.state().mesh_summary;
+      large = "the mesh stage of `" + name(st.sample) + "` with --max-size " + fmt("%g", st.large_max_size) +
+              ": " + std::to_string(m.triangles) + " triangles, " + std::to_string(m.nodes) +
+              " nodes, fill and wireframe shown";
+      frames.push_back(timeFrames(session, st, "mesh (large)", "none", false, false));
+      frames.push_back(timeFrames(session, st, "mesh (large)", "sweep", true, false));
+      std::cerr << "mesh (large) done\n";
+    }
     std::vector<LatencyRow> latency;
-    for (Stage stage : {Stage::Mat, Stage::Regions}) {
+    const std::vector<double> angles{150, 180, 120, 170, 135, 160, 100, 175, 140, 165, 110, 155};
+    const std::vector<double> sizes{0.4, 0.5, 0.35, 0.45, 0.3, 0.55, 0.4, 0.6, 0.35, 0.5, 0.45, 0.3};
+    for (Stage stage : {Stage::Mat, Stage::Regions, Stage::Mesh}) {
       if (!chosen(stage)) continue;
       HeadlessSession session(sessionOptions(st, st.glyph, stage));
       warmUp(session);
-      latency.push_back(timeThresholdChanges(session, st, stageName(stage)));
+      const std::string label = stageName(stage);
+      latency.push_back(timeChanges(session, st, label + ", TA", thresholdAngle, angles));
+      if (stage == Stage::Mesh) latency.push_back(timeChanges(session, st, label + ", F", sizeFactor, sizes));
     }
 
     const std::time_t now = std::time(nullptr);
@@ -335,7 +374,7 @@ int main(int argc, char** argv) {
                                 fmt("%.2f", load_start) + " at the start, " + fmt("%.2f", loadAverage()) +
                                 " at the end (a shared machine: expect noise); " +
                                 fmt("%.0f", msSince(t0) / 1000.0) + " s in all\n";
-    const std::string body = report(st, why_sample, why_glyph, frames, readback_ms, latency, machine);
+    const std::string body = report(st, why_sample, why_glyph, frames, readback_ms, latency, large, machine);
     std::cout << body;
     if (!no_write) {
       fs::create_directories(out_dir);
