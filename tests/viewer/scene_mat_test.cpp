@@ -221,5 +221,5 @@ TEST_CASE("stages: names round-trip - every stage but the shape has layers of it
     CHECK(stageLayers(s).empty() == (s == Stage::Shape));
     CHECK(needsMedialAxis(s) == (s != Stage::Shape));
   }
-  CHECK_FALSE(parseStage("mesh"));
+  CHECK_FALSE(parseStage("strips"));
 }

@@ -688,6 +688,7 @@ bool Viewer::updateStageLayers(bool rescaled, double tolerance) {
       rebuild = fresh || s_.quality != built_quality_;
       if (rebuild) s_.mesh_summary = buildMeshLayers(sc, domains, s_.quality);
       built_quality_ = s_.quality;
+      if (Layer* edges = sc.find(layer::kMeshEdges)) edges->fade = meshEdgeFade(s_.mesh_summary, s_.camera.scale());
       break;
   }
   return rebuild;

@@ -33,17 +33,25 @@ bool slider(const char* label, double& value, double lo, double hi, bool logarit
   return value != before;
 }
 
-// `matmesh mesh` with every option the sliders set, at full precision.
+// The shortest text that reads back as the same double.
+std::string exact(double v) {
+  char text[32];
+  for (int digits = 6; digits < 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strtod(text, nullptr) == v) return text;
+  }
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// `matmesh mesh` with every option the sliders set, each value exact.
 std::string meshCommandLine(const ViewerState& s) {
   const pipeline::Params& p = s.params;
-  char text[512];
-  std::snprintf(
-      text, sizeof text,
-      "matmesh mesh %s -o %s-mesh.msh --threshold-angle %.17g --max-aspect %.17g --short-branch %.17g "
-      "--size %.17g --max-size %.17g --smooth %d",
-      s.doc.path.empty() ? "INPUT" : s.doc.path.c_str(), s.mesh_stem.c_str(), p.mat.threshold_angle_deg,
-      p.decompose.max_aspect, p.decompose.short_branch, p.mesh.size, p.mesh.max_size, p.mesh.smooth);
-  return text;
+  return "matmesh mesh " + (s.doc.path.empty() ? std::string("INPUT") : s.doc.path) + " -o " + s.mesh_stem +
+         "-mesh.msh --threshold-angle " + exact(p.mat.threshold_angle_deg) + " --max-aspect " +
+         exact(p.decompose.max_aspect) + " --short-branch " + exact(p.decompose.short_branch) + " --size " +
+         exact(p.mesh.size) + " --max-size " + exact(p.mesh.max_size) + " --smooth " +
+         std::to_string(p.mesh.smooth);
 }
 
 }  // namespace

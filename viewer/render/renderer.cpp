@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+#include <list>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace matmesh::viewer {
@@ -52,7 +55,10 @@ Renderer::Renderer()
     : line_("line.vert.glsl", "line.frag.glsl"),
       marker_("marker.vert.glsl", "marker.frag.glsl"),
       fill_("fill.vert.glsl", "fill.frag.glsl"),
-      mesh_("fill.vert.glsl", "mesh.frag.glsl") {}
+      mesh_("fill.vert.glsl", "mesh.frag.glsl"),
+      picture_("picture.vert.glsl", "picture.frag.glsl") {
+  glGenVertexArrays(1, &empty_vao_);
+}
 
 Renderer::~Renderer() {
   for (auto& [name, b] : buffers_) {
@@ -65,6 +71,12 @@ Renderer::~Renderer() {
       glDeleteTextures(1, &b.color_texture);
     }
   }
+  for (auto& [name, p] : pictures_) {
+    glDeleteFramebuffers(1, &p.fbo);
+    glDeleteTextures(1, &p.texture);
+    glDeleteRenderbuffers(1, &p.stencil);
+  }
+  glDeleteVertexArrays(1, &empty_vao_);
 }
 
 template <class Local>
@@ -199,6 +211,8 @@ void Renderer::setView(Program& p, const Buffers& b, const Camera& camera) {
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, Color background, float pixel_ratio) {
+  GLint target = 0;  // the window's framebuffer, or OSMesa's: where the cached pictures are laid
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
   const Vec2 vp = camera.viewport();
   glViewport(0, 0, GLsizei(vp.x), GLsizei(vp.y));
   glDisable(GL_DEPTH_TEST);
@@ -213,63 +227,131 @@ void Renderer::draw(const Scene& scene, const Camera& camera, Color background, 
   // Alpha stays 1 over the opaque background: the read-back image is the picture on screen.
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
-  for (const Layer& layer : scene.layers()) {
-    if (!layer.style.visible) continue;
-    if (!layer.edges_of.empty()) {
-      const Layer* source = scene.find(layer.edges_of);
-      if (source && !source->triangles.empty())
-        drawTriangles(buffersOf(*source), camera, layer.style.color, false);
+  const std::list<Layer>& layers = scene.layers();
+  for (auto it = layers.begin(); it != layers.end();) {
+    if (!it->cached) {
+      drawLayer(scene, *it, camera, pixel_ratio);
+      ++it;
+      continue;
     }
-    if (layer.empty()) continue;
-    const Buffers& b = buffersOf(layer);
-    const LayerStyle& s = layer.style;
-
-    if (!b.ring_first.empty()) {
-      setView(fill_, b, camera);
-      glBindVertexArray(b.vao[2]);
-      glEnable(GL_STENCIL_TEST);
-      // Stencil pass (flip under every fan), then a cover pass that paints where the stencil is odd
-      // and clears it again, leaving the stencil clear for the next ring or layer.
-      auto fillPass = [&](const GLint* first, const GLsizei* count, GLsizei rings, GLint cover, Color c) {
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        glStencilFunc(GL_ALWAYS, 0, 0xFF);
-        glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
-        glMultiDrawArrays(GL_TRIANGLE_FAN, first, count, rings);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glStencilFunc(GL_NOTEQUAL, 0, 0xFF);
-        glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
-        setColor(fill_, "u_color", c);
-        glDrawArrays(GL_TRIANGLE_FAN, cover, 4);
-      };
-      if (b.ring_color.empty()) {
-        fillPass(b.ring_first.data(), b.ring_count.data(), GLsizei(b.ring_first.size()), b.cover_first,
-                 s.color);
-      } else {
-        for (size_t r = 0; r < b.ring_first.size(); ++r)
-          fillPass(&b.ring_first[r], &b.ring_count[r], 1, b.cover_first + GLint(4 * r),
-                   times(s.color, b.ring_color[r]));
-      }
-      glDisable(GL_STENCIL_TEST);
-    }
-    if (b.mesh_indices > 0) drawTriangles(b, camera, s.color, true);
-    if (b.segments > 0) {
-      setView(line_, b, camera);
-      glUniform1f(line_.uniform("u_half_width"), 0.5f * s.line_width_px * pixel_ratio);
-      setColor(line_, "u_color", s.color);
-      glBindVertexArray(b.vao[0]);
-      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, b.segments);
-    }
-    if (b.markers > 0) {
-      setView(marker_, b, camera);
-      glUniform1f(marker_.uniform("u_radius"), 0.5f * s.marker_size_px * pixel_ratio);
-      glUniform1i(marker_.uniform("u_shape"), int(s.marker));
-      setColor(marker_, "u_color", s.color);
-      setColor(marker_, "u_outline", kMarkerOutline);
-      glBindVertexArray(b.vao[1]);
-      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, b.markers);
-    }
+    const auto end = std::find_if(it, layers.end(), [](const Layer& l) { return !l.cached; });
+    drawPicture(scene, it, end, camera, pixel_ratio, GLuint(target));
+    it = end;
   }
   glBindVertexArray(0);
+}
+
+void Renderer::drawPicture(const Scene& scene, std::list<Layer>::const_iterator first,
+                           std::list<Layer>::const_iterator end, const Camera& camera, float pixel_ratio,
+                           GLuint target) {
+  Picture& p = pictures_[first->name];
+  const Vec2 vp = camera.viewport();
+  std::vector<double> key{camera.center().x, camera.center().y, camera.scale(), vp.x, vp.y, pixel_ratio};
+  for (auto l = first; l != end; ++l) {
+    const LayerStyle& s = l->style;
+    const Layer* source = l->edges_of.empty() ? nullptr : scene.find(l->edges_of);
+    key.insert(key.end(),
+               {double(l->revision), double(source ? source->revision : 0), s.color.r, s.color.g, s.color.b,
+                s.color.a, l->fade, s.line_width_px, s.marker_size_px, double(s.marker), double(s.visible)});
+  }
+  if (key != p.key) {
+    if (!p.fbo || p.width != int(vp.x) || p.height != int(vp.y)) {
+      if (!p.fbo) {
+        glGenFramebuffers(1, &p.fbo);
+        glGenTextures(1, &p.texture);
+        glGenRenderbuffers(1, &p.stencil);
+      }
+      p.width = int(vp.x);
+      p.height = int(vp.y);
+      glBindTexture(GL_TEXTURE_2D, p.texture);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, p.width, p.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glBindRenderbuffer(GL_RENDERBUFFER, p.stencil);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, p.width, p.height);
+      glBindRenderbuffer(GL_RENDERBUFFER, 0);
+      glBindFramebuffer(GL_FRAMEBUFFER, p.fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, p.texture, 0);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, p.stencil);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("the renderer cannot draw into a " + std::to_string(p.width) + "x" +
+                                 std::to_string(p.height) + " texture");
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, p.fbo);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    // The renderer's blending over transparent black leaves colours premultiplied by their alpha.
+    for (auto l = first; l != end; ++l) drawLayer(scene, *l, camera, pixel_ratio);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    p.key = std::move(key);
+  }
+  picture_.use();
+  glUniform1i(picture_.uniform("u_picture"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, p.texture);
+  glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Renderer::drawLayer(const Scene& scene, const Layer& layer, const Camera& camera, float pixel_ratio) {
+  if (!layer.style.visible || layer.fade <= 0.0f) return;
+  LayerStyle s = layer.style;
+  s.color.a *= layer.fade;
+  if (!layer.edges_of.empty()) {
+    const Layer* source = scene.find(layer.edges_of);
+    if (source && !source->triangles.empty()) drawTriangles(buffersOf(*source), camera, s.color, false);
+  }
+  if (layer.empty()) return;
+  const Buffers& b = buffersOf(layer);
+
+  if (!b.ring_first.empty()) {
+    setView(fill_, b, camera);
+    glBindVertexArray(b.vao[2]);
+    glEnable(GL_STENCIL_TEST);
+    // Stencil pass (flip under every fan), then a cover pass that paints where the stencil is odd
+    // and clears it again, leaving the stencil clear for the next ring or layer.
+    auto fillPass = [&](const GLint* first, const GLsizei* count, GLsizei rings, GLint cover, Color c) {
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glStencilFunc(GL_ALWAYS, 0, 0xFF);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+      glMultiDrawArrays(GL_TRIANGLE_FAN, first, count, rings);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glStencilFunc(GL_NOTEQUAL, 0, 0xFF);
+      glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
+      setColor(fill_, "u_color", c);
+      glDrawArrays(GL_TRIANGLE_FAN, cover, 4);
+    };
+    if (b.ring_color.empty()) {
+      fillPass(b.ring_first.data(), b.ring_count.data(), GLsizei(b.ring_first.size()), b.cover_first,
+               s.color);
+    } else {
+      for (size_t r = 0; r < b.ring_first.size(); ++r)
+        fillPass(&b.ring_first[r], &b.ring_count[r], 1, b.cover_first + GLint(4 * r),
+                 times(s.color, b.ring_color[r]));
+    }
+    glDisable(GL_STENCIL_TEST);
+  }
+  if (b.mesh_indices > 0) drawTriangles(b, camera, s.color, true);
+  if (b.segments > 0) {
+    setView(line_, b, camera);
+    glUniform1f(line_.uniform("u_half_width"), 0.5f * s.line_width_px * pixel_ratio);
+    setColor(line_, "u_color", s.color);
+    glBindVertexArray(b.vao[0]);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, b.segments);
+  }
+  if (b.markers > 0) {
+    setView(marker_, b, camera);
+    glUniform1f(marker_.uniform("u_radius"), 0.5f * s.marker_size_px * pixel_ratio);
+    glUniform1i(marker_.uniform("u_shape"), int(s.marker));
+    setColor(marker_, "u_color", s.color);
+    setColor(marker_, "u_outline", kMarkerOutline);
+    glBindVertexArray(b.vao[1]);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, b.markers);
+  }
 }
 
 }  // namespace matmesh::viewer

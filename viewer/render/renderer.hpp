@@ -3,6 +3,9 @@
 // from a buffer texture), then its lines (instanced capsule quads, anti-aliased in the fragment shader,
 // coloured per point), then its markers. A layer that draws another's triangle edges (Layer::edges_of)
 // draws that layer's buffers again as lines (glPolygonMode), so a wireframe costs no upload of its own.
+// A run of layers marked `cached` (a mesh of 10^5 triangles, which a software rasteriser takes a tenth
+// of a second to draw) is drawn into a texture once and the texture laid over the frame while the
+// layers, their styles and the view stay the same; a pan or zoom draws them again.
 // Geometry is uploaded once per layer revision, relative to the layer's own origin so float keeps the
 // precision of far-from-zero coordinates; colour, width and visibility are uniforms, so changing them
 // costs nothing. Needs a current GL 3.3 core context for its whole life.
@@ -48,6 +51,16 @@ class Renderer {
   };
   /// The buffers of a layer, uploaded when its revision changed.
   Buffers& buffersOf(const Layer& layer);
+  /// A picture of a run of cached layers: its texture, and what it was drawn from.
+  struct Picture {
+    GLuint fbo = 0, texture = 0, stencil = 0;
+    int width = 0, height = 0;
+    std::vector<double> key;  // the view, and every layer's revision and style
+  };
+  void drawLayer(const Scene& scene, const Layer& layer, const Camera& camera, float pixel_ratio);
+  void drawPicture(const Scene& scene, std::list<Layer>::const_iterator first,
+                   std::list<Layer>::const_iterator end, const Camera& camera, float pixel_ratio,
+                   GLuint target);
   void upload(const Layer& layer, Buffers& b);
   template <class Local>
   void uploadTriangles(const Triangles& t, Buffers& b, const Local& local);
@@ -59,6 +72,9 @@ class Renderer {
   Program marker_;
   Program fill_;
   Program mesh_;
+  Program picture_;
+  GLuint empty_vao_ = 0;  // the picture quad has no attributes, but the core profile wants a vertex array
+  std::unordered_map<std::string, Picture> pictures_;  // by the name of the run's first layer
   std::unordered_map<std::string, Buffers> buffers_;
 };
 

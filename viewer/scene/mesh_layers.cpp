@@ -2,6 +2,7 @@
 #include "scene/mesh_layers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace matmesh::viewer {
 
@@ -39,6 +40,7 @@ MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains,
   Layer& edges =
       scene.rebuild(layer::kMeshEdges, "Mesh", LayerZ::MeshEdges, lineStyle(palette::kMeshEdges, 1.0f));
   edges.edges_of = layer::kMeshFill;
+  fill.cached = edges.cached = true;
   Layer& worst =
       scene.rebuild(layer::kWorstTriangle, "Mesh", LayerZ::Problem, lineStyle(palette::kWorstTriangle, 3.0f));
   worst.pickable = true;
@@ -47,10 +49,11 @@ MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains,
   sum.min = bestQuality(measure);
   Triangles& t = fill.triangles;
   std::vector<std::pair<double, PickId>> ranked;
-  double total = 0.0;
+  double total = 0.0, area = 0.0;
   for (size_t di = 0; di < domains.size(); ++di) {
     const Mesh& m = domains[di].mesh;
     if (!m.error.empty() || m.triangles.empty()) continue;
+    area += meshQuality(m).area;
     const int base = int(t.nodes.size());
     t.nodes.insert(t.nodes.end(), m.nodes.begin(), m.nodes.end());
     sum.nodes += m.nodes.size();
@@ -75,6 +78,7 @@ MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains,
     return sum;
   }
   sum.mean = total / double(sum.triangles);
+  sum.typical_size = std::sqrt(area / double(sum.triangles));
   const size_t listed = std::min(ranked.size(), size_t(kWorstListed));
   std::partial_sort(ranked.begin(), ranked.begin() + std::ptrdiff_t(listed), ranked.end(),
                     [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -85,6 +89,10 @@ MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains,
     worst.lines.push_back({{(*corners)[0], (*corners)[1], (*corners)[2]}, true, id, {}});
   }
   return sum;
+}
+
+float meshEdgeFade(const MeshSummary& summary, double scale) {
+  return float(std::clamp((summary.typical_size * scale - 4.0) / 8.0, 0.0, 1.0));
 }
 
 std::optional<std::array<Vec2, 3>> findTriangle(const std::vector<MatDomain>& domains, const PickId& id) {

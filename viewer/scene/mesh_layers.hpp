@@ -46,10 +46,15 @@ struct MeshSummary {
   double min = 0.0, max = 0.0, mean = 0.0;       // of the measure
   std::array<int, kHistogramBins> histogram{};   // counts over [0, best], evenly
   std::vector<std::pair<PickId, double>> worst;  // up to kWorstListed triangles, worst first, and value
+  double typical_size = 0.0;  // the side of a square of a triangle's mean area: how fine the mesh looks
 };
 
 /// Rebuilds the mesh layers from every domain's fine mesh without an error and returns their summary.
 MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains, QualityMeasure measure);
+
+/// The opacity of the mesh's edges at `scale` pixels per world unit: 1 while a typical triangle is 12
+/// pixels across or more, 0 below 4, so the lines never hide the quality fill.
+float meshEdgeFade(const MeshSummary& summary, double scale);
 
 /// The corners of the triangle a pick id names, or nothing when it names none of `domains`.
 std::optional<std::array<Vec2, 3>> findTriangle(const std::vector<MatDomain>& domains, const PickId& id);

@@ -131,6 +131,12 @@ struct Layer {
   /// The name of another layer whose triangles this one draws as their edges, in its own colour, from
   /// that layer's buffers (a wireframe over a fill; hiding either leaves the other). Kept across rebuilds.
   std::string edges_of;
+  /// Drawn into a picture of the view once and reused while it, its style and the view stay the same
+  /// (a mesh too large for a software rasteriser to draw every frame); consecutive cached layers share one.
+  bool cached = false;
+  /// Multiplies the style's alpha; set by the viewer from the zoom, not by a person (the mesh's edges
+  /// fade out where its triangles are only a few pixels across and the lines would hide the fill).
+  float fade = 1.0f;
   std::uint64_t revision = 0;
 
   bool empty() const { return lines.empty() && markers.empty() && fill_rings.empty() && triangles.empty(); }
