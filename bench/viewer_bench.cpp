@@ -157,7 +157,7 @@ Vec2 sweep(const ViewerState& s, int i, int n) {
 }
 
 FrameRow timeFrames(HeadlessSession& session, const Settings& st, const char* stage, const char* scenario,
-                    bool pointer, bool play) {
+                    bool pointer, bool play, bool pan = false) {
   FrameRow row{stage, scenario, {}, {}};
   ViewerState& s = session.viewer().state();
   for (int run = 0; run < st.runs; ++run) {
@@ -172,6 +172,7 @@ FrameRow timeFrames(HeadlessSession& session, const Settings& st, const char* st
     for (int i = 0; i < st.frames; ++i) {
       FrameInput in;
       if (pointer) in.mouse = sweep(s, i, st.frames);
+      if (pan) s.camera.panBy({i % 2 ? -1.0 : 1.0, 0.0});  // a new view every frame, back and forth
       session.frame(in);
     }
     row.run_ms.push_back(msSince(t0) / st.frames);
@@ -252,7 +253,8 @@ std::string report(const Settings& st, const std::string& why_sample, const std:
        << "- pointer: `none` nothing moves (only drawing); `sweep` the pointer crosses the shape, a new "
        << "position every frame (picking, hover highlight, the mat stage's maximal disc); `playing` the "
        << "offsets playback, the contours rebuilt every frame (the grass-fire from 0 to the largest "
-       << "radius in one run)\n"
+       << "radius in one run); `pan` the view moves a pixel every frame, so a cached picture (the mesh's) "
+       << "is drawn again every frame\n"
        << machine << "- `mesh (large)`: " << large << "\n"
        << "- issue 4's targets: at least 30 fps in the mat and regions stages; under 100 ms from a new "
        << "threshold angle to its picture; issue 21's: at least 30 fps with 200,000 triangles, under 100 ms "
@@ -351,6 +353,7 @@ int main(int argc, char** argv) {
               " nodes, fill and wireframe shown";
       frames.push_back(timeFrames(session, st, "mesh (large)", "none", false, false));
       frames.push_back(timeFrames(session, st, "mesh (large)", "sweep", true, false));
+      frames.push_back(timeFrames(session, st, "mesh (large)", "pan", false, false, true));
       std::cerr << "mesh (large) done\n";
     }
     std::vector<LatencyRow> latency;

@@ -133,7 +133,17 @@ TEST_CASE("subdomains: before the processing rules there are more of them, and n
   for (const Subdomain& sd : s.mat->before->regions[0].decomposition.subdomains)
     unmerged_marks += sd.rules != 0;
   CHECK(s.scene.find(layer::kRuleMarks)->lines.size() == unmerged_marks);
-  CHECK(compareImages(with_rules, session.capture()).differing > 500);
+  const Image before_rules = session.capture();
+  CHECK(compareImages(with_rules, before_rules).differing > 500);
+  // By length scale: the fill follows each subdomain's largest radius, not its sides.
+  session.viewer().state().subdomain_coloring = SubdomainColoring::LengthScale;
+  session.frame();
+  const Image by_scale = session.capture();
+  CHECK(compareImages(before_rules, by_scale).differing > 1000);
+  std::filesystem::create_directories(kOutDir);
+  writePng(with_rules, kOutDir + "/subdomains-after-rules.png");
+  writePng(before_rules, kOutDir + "/subdomains-before-rules.png");
+  writePng(by_scale, kOutDir + "/subdomains-length-scale.png");
 }
 
 TEST_CASE("tuning: a new size factor reruns the mesh only, keeps the view, and changes the picture") {

@@ -13,7 +13,7 @@ void helpPanel(Viewer& v) {
       {"drag (view mode), right or middle drag", "pan"},
       {"click", "select the boundary element under the pointer"},
       {"F", "fit to view"},
-      {"1, 2, 3, 4", "stage: shape, offsets, medial axis, regions"},
+      {"1 to 6", "stage: shape, offsets, medial axis, regions, subdomains, mesh"},
       {"Space (offsets)", "play / pause the grass-fire"},
       {"Left / Right (offsets)", "previous / next event"},
       {"hover an event row", "outline the event in the canvas; click: go to it"},

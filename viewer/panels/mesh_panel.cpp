@@ -28,7 +28,7 @@ void meshPanel(Viewer& v) {
     return;
   }
   ImGui::Text("%zu triangles, %zu nodes", m.triangles, m.nodes);
-  ImGui::Text("%s min %.4g  mean %.4g  max %.4g", qualityName(m.measure), m.min, m.mean, m.max);
+  ImGui::TextWrapped("%s min %.4g  mean %.4g  max %.4g", qualityName(m.measure), m.min, m.mean, m.max);
   float bins[kHistogramBins];
   float highest = 0.0f;
   for (int i = 0; i < kHistogramBins; ++i)

@@ -1,8 +1,8 @@
-// The GL-free model of what the viewer draws: named layers of polylines, markers and filled rings in
-// world coordinates, with a style each, and picking against them. Stage builders (shape_layers.hpp,
-// draft_layers.hpp; the offset, medial axis and region builders when those stages exist) fill layers
-// from core results; the renderer only turns layers into pixels, so everything the picture shows can be
-// checked here without a GL context.
+// The GL-free model of what the viewer draws: named layers of polylines, markers, filled rings and
+// triangles in world coordinates, with a style each, and picking against them. Stage builders
+// (shape_layers.hpp, draft_layers.hpp, and one per later stage: offsets, medial axis, regions,
+// subdomains, mesh) fill layers from core results; the renderer only turns layers into pixels, so
+// everything the picture shows can be checked here without a GL context.
 //
 // Dirty flags (earcut's visualiser): every geometry change gives a layer a new `revision`, which the
 // renderer compares with what it uploaded; style changes (colour, width, visibility) are uniforms and
@@ -167,8 +167,9 @@ class Scene {
 
   /// The nearest item of a visible pickable layer within `radius_px` of `pixel` (a marker's distance
   /// counted from the edge of its drawn shape); on equal distance the topmost layer wins. A pickable ring
-  /// containing the pixel answers only when no line or marker is near (a region under its own boundary).
-  /// Brute force: fine for the interactive sizes of shapes.
+  /// or triangle containing the pixel answers only when no line or marker is near (a region under its own
+  /// boundary). Brute force: fine for the interactive sizes of shapes, and well under a millisecond over
+  /// the 200,000 triangles of a large mesh.
   std::optional<Hit> pick(const Camera& camera, Vec2 pixel, double radius_px) const;
 
  private:

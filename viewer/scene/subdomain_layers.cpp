@@ -104,7 +104,7 @@ void buildSubdomainLayers(Scene& scene, const std::vector<MatDomain>& domains, S
       const Color c = coloring == SubdomainColoring::Sides
                           ? (s.sides == 3 ? palette::kThreeSided : palette::kFourSided)
                           : radiusColor(largest > 0 ? s.length_scale / largest : 0.0);
-      fills.ring_colors.push_back(coloring == SubdomainColoring::Sides ? c : Color{c.r, c.g, c.b, 0.6f});
+      fills.ring_colors.push_back(coloring == SubdomainColoring::Sides ? c : Color{c.r, c.g, c.b, 0.85f});
       fills.ring_picks.push_back(id);
     }
     for (size_t e = 0; e < d.edges.size(); ++e) {
