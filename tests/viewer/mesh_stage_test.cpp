@@ -189,3 +189,32 @@ TEST_CASE("worst triangles: flying to the worst one centres it and zooms in") {
   }
   CHECK(countColour(session.capture(), palette::kSelection) > 20);
 }
+
+TEST_CASE("keep last good: a run that fails leaves the mesh on show and says why in the window") {
+  ShotOptions o = sampleStage("plate.json", Stage::Mesh, 960, 640);
+  o.panels = true;  // the banner is a panel
+  HeadlessSession session(o);
+  settle(session);
+  const ViewerState& s = session.state();
+  const size_t triangles = s.mesh_summary.triangles;
+  REQUIRE(triangles > 0);
+  REQUIRE(s.mat_error.empty());
+  const Color banner = over(palette::kBanner, palette::kBackground);
+  CHECK(countColour(session.capture(), banner) == 0);
+  // A join tolerance of a fifth of the diagonal: the holes touch the outer loop, the preparation fails.
+  pipeline::Params p = s.params;
+  p.prepare.tolerances.gap = 0.2;
+  session.viewer().setParams(p);
+  session.frame();
+  settle(session);
+  CHECK_FALSE(s.mat_error.empty());
+  CHECK(s.mat->kept);
+  CHECK(s.message.level == Message::Level::Error);
+  CHECK(s.message.text.find("the last good result stays") != std::string::npos);
+  CHECK(s.mesh_summary.triangles == triangles);
+  CHECK(s.scene.find(layer::kMeshFill)->triangles.corners.size() == triangles);  // still drawn
+  const Image failed = session.capture();
+  CHECK(countColour(failed, banner) > 1000);
+  std::filesystem::create_directories(kOutDir);
+  writePng(failed, kOutDir + "/mesh-kept-after-error.png");
+}
