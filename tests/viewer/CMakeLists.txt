@@ -63,7 +63,7 @@ set_tests_properties(viewer-headless-bad-stage PROPERTIES PASS_REGULAR_EXPRESSIO
 # File > Export as the command line writes it: the same options give the same bytes, fine and coarse.
 foreach(ext msh vtu svg)
   add_test(NAME viewer-export-equals-cli-${ext}
-           COMMAND sh -c "set -e; o='--threshold-angle 160 --max-aspect 4 --short-branch 0.3 --size 0.4 --max-size 3 --smooth 2'; rm -f \"$3\".viewer.$4 \"$3\".cli.$4; \"$0\" --headless $o --export-mesh \"$3\".viewer.$4 \"$2\"; \"$1\" mesh \"$2\" -o \"$3\".cli.$4 $o; cmp \"$3\".viewer.$4 \"$3\".cli.$4"
+           COMMAND sh -c "set -e; o='--threshold-angle 160 --max-aspect 4 --short-branch 0.3 --size 0.4 --max-size 3 --smooth 2 --refine-near 1 --refine-near 0:2 --refine-factor 0.5'; rm -f \"$3\".viewer.$4 \"$3\".cli.$4; \"$0\" --headless $o --export-mesh \"$3\".viewer.$4 \"$2\"; \"$1\" mesh \"$2\" -o \"$3\".cli.$4 $o; cmp \"$3\".viewer.$4 \"$3\".cli.$4"
                    $<TARGET_FILE:matmesh-viewer> $<TARGET_FILE:matmesh-cli> ${PROJECT_SOURCE_DIR}/assets/cam.json
                    ${CMAKE_CURRENT_BINARY_DIR}/export-cam ${ext})
   set_tests_properties(viewer-export-equals-cli-${ext} PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")

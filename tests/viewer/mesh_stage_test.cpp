@@ -218,3 +218,29 @@ TEST_CASE("keep last good: a run that fails leaves the mesh on show and says why
   std::filesystem::create_directories(kOutDir);
   writePng(failed, kOutDir + "/mesh-kept-after-error.png");
 }
+
+TEST_CASE("refinement: --refine-near targets refine the mesh there and are outlined") {
+  ShotOptions o = sampleStage("plate.json", Stage::Mesh, 480, 320);
+  o.hidden_layers = {layer::kWorstTriangle};
+  const Shot plain = renderShot(o);
+  o.params.mesh.refine = {{1, -1, {}, 0.3}};  // hole 1, the circle
+  const Shot refined = renderShot(o);
+  CHECK(refined.mesh_summary.triangles > plain.mesh_summary.triangles + 100);
+  // The outline follows the hole's boundary: in the middle of each of its arcs the outline's colour
+  // shows, over the mesh or the hole.
+  const MedialAxis& m = refined.domains[0].axis;
+  int arcs = 0;
+  for (const MatElement& e : m.elements)
+    if (e.loop == 1 && e.kind == MatElement::Kind::Arc) {
+      ++arcs;
+      const Vec2 p = pointAt(elementGeometry(e), 0.5);
+      const std::uint8_t* px = pixelAt(refined, p);
+      CHECK(px[2] > px[0] + 60);  // cyan over the dark hole or the green mesh: blue well above red
+      const std::uint8_t* before = pixelAt(plain, p);
+      CHECK(before[2] < before[0] + 60);  // the arc's own green line without the outline
+    }
+  CHECK(arcs > 0);
+  o.hidden_layers.push_back(layer::kRefineTargets);
+  const Shot hidden = renderShot(o);
+  CHECK(compareImages(refined.image, hidden.image).differing > 200);
+}

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <regex>
 
 #include "scene/stage.hpp"
 
@@ -84,6 +85,32 @@ void addOptions(CLI::App& app, Options& o) {
                  "Curve approximation tolerance, relative to the bounding-box diagonal")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  static const std::regex loop_element(R"((\d{1,9})(?::(\d{1,9}))?)");
+  app.add_option("--refine-near", o.refine_near,
+                 "Refine around boundary loop LOOP (0 the outer loop, k hole k) or one of its elements "
+                 "(numbered from 0 as in `matmesh mat`), in every region; repeatable")
+      ->type_name("LOOP[:ELEMENT]")
+      ->allow_extra_args(false)
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            return std::regex_match(s, loop_element)
+                       ? std::string()
+                       : "expected LOOP or LOOP:ELEMENT (0 the outer loop, k hole k)";
+          },
+          "LOOP[:ELEMENT]"));
+  app.add_option("--refine-factor", o.refine_factor,
+                 "Edge length near a --refine-near target, as a fraction of the mesh's there")
+      ->capture_default_str()
+      ->check(CLI::Range(std::nextafter(0.0, 1.0), std::nextafter(1.0, 0.0)));
+  // The targets once every option is read (--refine-factor may come after them).
+  app.final_callback([&o] {
+    for (const std::string& text : o.refine_near) {
+      std::smatch m;
+      std::regex_match(text, m, loop_element);
+      o.params.mesh.refine.push_back(
+          {std::stoi(m[1].str()), m[2].matched ? std::stoi(m[2].str()) : -1, Box{}, o.refine_factor});
+    }
+  });
   app.add_option(
          "--export-mesh", o.export_mesh,
          "Write the mesh as File > Export does (as `matmesh mesh -o OUT` with the same options) and exit")

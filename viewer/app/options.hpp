@@ -26,6 +26,8 @@ struct Options {
   // The options of `matmesh mesh` by the same names and defaults: --threshold-angle, --max-aspect,
   // --short-branch, --size F (a number; WxH is the frame size), --max-size, --smooth, --curve-tolerance.
   pipeline::Params params;
+  std::vector<std::string> refine_near;          // --refine-near LOOP[:ELEMENT] (repeatable), into params
+  double refine_factor = RefineTarget{}.factor;  // --refine-factor, of every --refine-near target
   std::string export_mesh;  // --export-mesh OUT.msh|.vtu|…: write what File > Export writes, and exit
   bool coarse = false;      // --coarse: export the coarse mesh (the subdomains) instead
   std::string msh_version = io::MeshWriteOptions{}.msh_version;  // --msh-version 4.1|2.2

@@ -686,9 +686,14 @@ bool Viewer::updateStageLayers(bool rescaled, double tolerance) {
       break;
     case Stage::Mesh:
       rebuild = fresh || s_.quality != built_quality_;
-      if (rebuild) s_.mesh_summary = buildMeshLayers(sc, domains, s_.quality);
+      // The refinement outlines are sampled at the display tolerance, but redrawn only with the mesh.
+      if (rebuild)
+        s_.mesh_summary =
+            buildMeshLayers(sc, domains, s_.quality,
+                            s_.mat ? s_.mat->params().mesh.refine : s_.params.mesh.refine, tolerance);
       built_quality_ = s_.quality;
-      if (Layer* edges = sc.find(layer::kMeshEdges)) edges->fade = meshEdgeFade(s_.mesh_summary, s_.camera.scale());
+      if (Layer* edges = sc.find(layer::kMeshEdges))
+        edges->fade = meshEdgeFade(s_.mesh_summary, s_.camera.scale());
       break;
   }
   return rebuild;

@@ -44,6 +44,16 @@ std::string exact(double v) {
   return text;
 }
 
+// The --refine-near options of the targets (loops and elements: the command line makes no boxes).
+std::string refineOptions(const std::vector<RefineTarget>& refine) {
+  std::string out;
+  for (const RefineTarget& t : refine)
+    if (t.loop >= 0)
+      out += " --refine-near " + std::to_string(t.loop) +
+             (t.element >= 0 ? ":" + std::to_string(t.element) : "");
+  return out.empty() ? out : out + " --refine-factor " + exact(refine.front().factor);
+}
+
 // `matmesh mesh` with every option the sliders set, each value exact.
 std::string meshCommandLine(const ViewerState& s) {
   const pipeline::Params& p = s.params;
@@ -51,7 +61,7 @@ std::string meshCommandLine(const ViewerState& s) {
          "-mesh.msh --threshold-angle " + exact(p.mat.threshold_angle_deg) + " --max-aspect " +
          exact(p.decompose.max_aspect) + " --short-branch " + exact(p.decompose.short_branch) + " --size " +
          exact(p.mesh.size) + " --max-size " + exact(p.mesh.max_size) + " --smooth " +
-         std::to_string(p.mesh.smooth);
+         std::to_string(p.mesh.smooth) + refineOptions(p.mesh.refine);
 }
 
 }  // namespace

@@ -58,6 +58,7 @@ inline constexpr Color kRibs = Color::rgb8(150, 200, 255);
 inline constexpr Color kProjections = Color::rgb8(255, 220, 90);
 inline constexpr Color kMeshEdges = Color::rgb8(16, 18, 22, 150);
 inline constexpr Color kWorstTriangle = Color::rgb8(255, 0, 255);
+inline constexpr Color kRefine = Color::rgb8(0, 230, 255, 110);  // boundary a --refine-near target names
 // The banner over the canvas that shows a reader's, the validator's or the medial axis engine's error.
 inline constexpr Color kBanner = {0.35f, 0.08f, 0.08f, 0.92f};
 }  // namespace palette

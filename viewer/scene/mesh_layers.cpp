@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/tessellate.hpp"
+
 namespace matmesh::viewer {
 
 TriangleQuality triangleQuality(Vec2 a, Vec2 b, Vec2 c) {
@@ -34,7 +36,32 @@ const char* qualityName(QualityMeasure m) {
   return m == QualityMeasure::MinAngle ? "min angle" : "radius ratio";
 }
 
-MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains, QualityMeasure measure) {
+namespace {
+
+// The refinement targets' outlines: every MAT element of a targeted loop (or the one element), and boxes.
+void buildRefineLayer(Scene& scene, const std::vector<MatDomain>& domains,
+                      const std::vector<RefineTarget>& refine, double tolerance) {
+  Layer& out =
+      scene.rebuild(layer::kRefineTargets, "Mesh", LayerZ::Contours, lineStyle(palette::kRefine, 6.0f));
+  for (const RefineTarget& t : refine) {
+    if (t.loop < 0) {
+      const Box& b = t.box;
+      out.lines.push_back({{b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}}, true, {}, {}});
+      continue;
+    }
+    for (const MatDomain& d : domains)
+      for (const MatElement& e : d.axis.elements)
+        if (e.kind != MatElement::Kind::ReflexVertex && e.loop == t.loop &&
+            (t.element < 0 || t.element == e.element))
+          out.lines.push_back({tessellate(elementGeometry(e), tolerance), false, {}, {}});
+  }
+}
+
+}  // namespace
+
+MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains, QualityMeasure measure,
+                            const std::vector<RefineTarget>& refine, double tolerance) {
+  buildRefineLayer(scene, domains, refine, tolerance);
   Layer& fill = scene.rebuild(layer::kMeshFill, "Mesh", LayerZ::MeshFill, lineStyle(palette::kWhite, 1.0f));
   fill.pickable = true;
   Layer& edges =

@@ -17,6 +17,7 @@ namespace layer {
 inline constexpr const char* kMeshFill = "Mesh quality";
 inline constexpr const char* kMeshEdges = "Mesh edges";
 inline constexpr const char* kWorstTriangle = "Worst triangles";
+inline constexpr const char* kRefineTargets = "Refinement targets";
 }  // namespace layer
 
 enum class QualityMeasure { MinAngle, RadiusRatio };
@@ -49,8 +50,12 @@ struct MeshSummary {
   double typical_size = 0.0;  // the side of a square of a triangle's mean area: how fine the mesh looks
 };
 
-/// Rebuilds the mesh layers from every domain's fine mesh without an error and returns their summary.
-MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains, QualityMeasure measure);
+/// Rebuilds the mesh layers from every domain's fine mesh without an error and returns their summary;
+/// `refine` are the mesh's refinement targets (MeshParams::refine), whose boundary elements (of the
+/// loops the axis saw, as `matmesh mat` numbers them) or boxes are outlined. `tolerance` is the display
+/// tolerance (world units) of their arcs.
+MeshSummary buildMeshLayers(Scene& scene, const std::vector<MatDomain>& domains, QualityMeasure measure,
+                            const std::vector<RefineTarget>& refine, double tolerance);
 
 /// The opacity of the mesh's edges at `scale` pixels per world unit: 1 while a typical triangle is 12
 /// pixels across or more, 0 below 4, so the lines never hide the quality fill.

@@ -48,7 +48,7 @@ std::vector<const char*> stageLayers(Stage s) {
       return {layer::kSubdomains, layer::kSubdomainEdges, layer::kRibs, layer::kProjections,
               layer::kRuleMarks};
     case Stage::Mesh:
-      return {layer::kMeshFill, layer::kMeshEdges, layer::kWorstTriangle};
+      return {layer::kMeshFill, layer::kMeshEdges, layer::kWorstTriangle, layer::kRefineTargets};
   }
   return {};
 }
