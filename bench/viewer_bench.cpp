@@ -157,7 +157,7 @@ Vec2 sweep(const ViewerState& s, int i, int n) {
 }
 
 FrameRow timeFrames(HeadlessSession& session, const Settings& st, const char* stage, const char* scenario,
-                    bool pointer, bool play, bool pan = false) {
+                    bool pointer, bool play, bool pan = false, bool zoom = false) {
   FrameRow row{stage, scenario, {}, {}};
   ViewerState& s = session.viewer().state();
   for (int run = 0; run < st.runs; ++run) {
@@ -173,6 +173,7 @@ FrameRow timeFrames(HeadlessSession& session, const Settings& st, const char* st
       FrameInput in;
       if (pointer) in.mouse = sweep(s, i, st.frames);
       if (pan) s.camera.panBy({i % 2 ? -1.0 : 1.0, 0.0});  // a new view every frame, back and forth
+      if (zoom) s.camera.zoomAbout(s.canvas.center(), i % 2 ? 1.0 / 1.01 : 1.01);
       session.frame(in);
     }
     row.run_ms.push_back(msSince(t0) / st.frames);
@@ -253,8 +254,9 @@ std::string report(const Settings& st, const std::string& why_sample, const std:
        << "- pointer: `none` nothing moves (only drawing); `sweep` the pointer crosses the shape, a new "
        << "position every frame (picking, hover highlight, the mat stage's maximal disc); `playing` the "
        << "offsets playback, the contours rebuilt every frame (the grass-fire from 0 to the largest "
-       << "radius in one run); `pan` the view moves a pixel every frame, so a cached picture (the mesh's) "
-       << "is drawn again every frame\n"
+       << "radius in one run); `pan` the view moves a whole pixel every frame (a drag), which shifts the "
+       << "mesh's cached picture; `zoom` the scale changes by 1 % every frame (the wheel), which draws the "
+       << "mesh again every frame\n"
        << machine << "- `mesh (large)`: " << large << "\n"
        << "- issue 4's targets: at least 30 fps in the mat and regions stages; under 100 ms from a new "
        << "threshold angle to its picture; issue 21's: at least 30 fps with 200,000 triangles, under 100 ms "
@@ -354,6 +356,7 @@ int main(int argc, char** argv) {
       frames.push_back(timeFrames(session, st, "mesh (large)", "none", false, false));
       frames.push_back(timeFrames(session, st, "mesh (large)", "sweep", true, false));
       frames.push_back(timeFrames(session, st, "mesh (large)", "pan", false, false, true));
+      frames.push_back(timeFrames(session, st, "mesh (large)", "zoom", false, false, false, true));
       std::cerr << "mesh (large) done\n";
     }
     std::vector<LatencyRow> latency;

@@ -244,3 +244,25 @@ TEST_CASE("refinement: --refine-near targets refine the mesh there and are outli
   const Shot hidden = renderShot(o);
   CHECK(compareImages(refined.image, hidden.image).differing > 200);
 }
+
+TEST_CASE("cached mesh picture: a pan by whole pixels shifts it, and the shift equals a fresh drawing") {
+  ShotOptions o = sampleStage("cam.json", Stage::Mesh, 480, 320);
+  HeadlessSession session(o);
+  settle(session);
+  ViewerState& s = session.viewer().state();
+  const Image before = session.capture();
+  s.camera.panBy({37.0, -21.0});
+  session.frame();
+  const Image shifted = session.capture();
+  CHECK(compareImages(before, shifted).differing > 1000);
+  // A style change and back draws the picture afresh about the new centre.
+  Layer* edges = s.scene.find(layer::kMeshEdges);
+  REQUIRE(edges);
+  const Color color = edges->style.color;
+  edges->style.color = palette::kWhite;
+  session.frame();
+  edges->style.color = color;
+  session.frame();
+  const ImageDiff d = compareImages(shifted, session.capture());
+  CHECK_MESSAGE(d.max_delta <= 1, describe(d));
+}

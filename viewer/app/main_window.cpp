@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     config.offset = o.offset;
     config.params = o.params;
     config.msh_version = o.msh_version;
-    config.wake = [] { glfwPostEmptyEvent(); };  // a medial axis is ready: draw it now
+    config.wake = [] { glfwPostEmptyEvent(); };  // a result is ready: draw it now
     config.assets_dir = MATMESH_ASSETS_DIR;
     if (const char* assets = std::getenv("MATMESH_ASSETS"); assets && *assets) config.assets_dir = assets;
     Viewer viewer(config);
@@ -134,8 +134,8 @@ int main(int argc, char** argv) {
     std::string title;
     for (int frame = 0; status == 0 && !glfwWindowShouldClose(window) && !viewer.state().quit; ++frame) {
       // Idle redraws are capped (events wake the loop at once), so an unchanged picture costs little;
-      // playback and a medial axis on its way draw every frame. A screenshot waits for the axis, as
-      // the headless frames do, so it shows the stage asked for.
+      // playback, a result on its way and a flight draw every frame. A screenshot waits for the
+      // pipeline, as the headless frames do, so it shows the stage asked for.
       if (shot) {
         glfwPollEvents();
         viewer.waitForPipeline();

@@ -189,7 +189,7 @@ class Viewer {
   void flyTo(const PickId& triangle);
   /// Blocks until the pipeline worker is idle (headless frames wait so pictures are reproducible).
   void waitForPipeline() { worker_.wait(); }
-  /// Frames should come without waiting for input: playing, or a medial axis on its way.
+  /// Frames should come without waiting for input: playing, a result on its way, or a flight.
   bool animating() const { return s_.playing || s_.mat_busy || fly_frame_ < kFlyFrames; }
   void post(Message::Level level, std::string text);
 

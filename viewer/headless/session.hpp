@@ -23,7 +23,7 @@ class HeadlessSession {
   const ViewerState& state() const { return viewer_.state(); }
 
   /// One frame as the window draws it: ImGui's io from `in`, Viewer::frame and Viewer::render, then
-  /// glFinish, which is what the window's buffer swap waits for. It does not wait for the medial axis.
+  /// glFinish, which is what the window's buffer swap waits for. It does not wait for the pipeline.
   void frame(const FrameInput& in = {});
   /// The picture of the last frame (a read-back, which the window never pays).
   Image capture() const { return readFramebuffer(width_, height_); }

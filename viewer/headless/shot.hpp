@@ -59,7 +59,7 @@ struct Shot {
   PickId hovered, selected;
   Draft draft;
   DraftCheck check;
-  std::vector<MatDomain> domains;  // the medial axis on show (empty in the shape stage)
+  std::vector<MatDomain> domains;  // the pipeline's results on show (empty in the shape stage)
   std::string mat_error;
   double offset_h = -1.0;
   int contours = 0;

@@ -246,7 +246,9 @@ void Renderer::drawPicture(const Scene& scene, std::list<Layer>::const_iterator 
                            GLuint target) {
   Picture& p = pictures_[first->name];
   const Vec2 vp = camera.viewport();
-  std::vector<double> key{camera.center().x, camera.center().y, camera.scale(), vp.x, vp.y, pixel_ratio};
+  // The picture is the view grown by kPictureMargin pixels on every side, so a pan by whole pixels
+  // reuses it shifted until it has moved by the margin.
+  std::vector<double> key{camera.scale(), vp.x, vp.y, pixel_ratio};
   for (auto l = first; l != end; ++l) {
     const LayerStyle& s = l->style;
     const Layer* source = l->edges_of.empty() ? nullptr : scene.find(l->edges_of);
@@ -254,15 +256,21 @@ void Renderer::drawPicture(const Scene& scene, std::list<Layer>::const_iterator 
                {double(l->revision), double(source ? source->revision : 0), s.color.r, s.color.g, s.color.b,
                 s.color.a, l->fade, s.line_width_px, s.marker_size_px, double(s.marker), double(s.visible)});
   }
-  if (key != p.key) {
-    if (!p.fbo || p.width != int(vp.x) || p.height != int(vp.y)) {
+  Vec2 shift = (camera.center() - p.center) * camera.scale();  // pixels, y up like the framebuffer's
+  const bool whole =
+      std::abs(shift.x - std::round(shift.x)) < 1e-3 && std::abs(shift.y - std::round(shift.y)) < 1e-3;
+  if (key != p.key || !whole || std::max(std::abs(shift.x), std::abs(shift.y)) > kPictureMargin) {
+    Camera grown = camera;
+    grown.setViewport(vp + Vec2{2.0 * kPictureMargin});  // the same centre and scale
+    const Vec2 size = grown.viewport();
+    if (!p.fbo || p.width != int(size.x) || p.height != int(size.y)) {
       if (!p.fbo) {
         glGenFramebuffers(1, &p.fbo);
         glGenTextures(1, &p.texture);
         glGenRenderbuffers(1, &p.stencil);
       }
-      p.width = int(vp.x);
-      p.height = int(vp.y);
+      p.width = int(size.x);
+      p.height = int(size.y);
       glBindTexture(GL_TEXTURE_2D, p.texture);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, p.width, p.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -279,15 +287,21 @@ void Renderer::drawPicture(const Scene& scene, std::list<Layer>::const_iterator 
                                  std::to_string(p.height) + " texture");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, p.fbo);
+    glViewport(0, 0, p.width, p.height);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     // The renderer's blending over transparent black leaves colours premultiplied by their alpha.
-    for (auto l = first; l != end; ++l) drawLayer(scene, *l, camera, pixel_ratio);
+    for (auto l = first; l != end; ++l) drawLayer(scene, *l, grown, pixel_ratio);
     glBindFramebuffer(GL_FRAMEBUFFER, target);
+    glViewport(0, 0, GLsizei(vp.x), GLsizei(vp.y));
     p.key = std::move(key);
+    p.center = camera.center();
+    shift = Vec2{0.0};
   }
   picture_.use();
   glUniform1i(picture_.uniform("u_picture"), 0);
+  glUniform2i(picture_.uniform("u_offset"), kPictureMargin + int(std::lround(shift.x)),
+              kPictureMargin + int(std::lround(shift.y)));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, p.texture);
   glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -5,7 +5,8 @@
 // draws that layer's buffers again as lines (glPolygonMode), so a wireframe costs no upload of its own.
 // A run of layers marked `cached` (a mesh of 10^5 triangles, which a software rasteriser takes a tenth
 // of a second to draw) is drawn into a texture once and the texture laid over the frame while the
-// layers, their styles and the view stay the same; a pan or zoom draws them again.
+// layers, their styles and the zoom stay the same; the texture is larger than the view, so a pan by whole
+// pixels only shifts it until it has moved by its margin; a zoom draws them again.
 // Geometry is uploaded once per layer revision, relative to the layer's own origin so float keeps the
 // precision of far-from-zero coordinates; colour, width and visibility are uniforms, so changing them
 // costs nothing. Needs a current GL 3.3 core context for its whole life.
@@ -55,8 +56,11 @@ class Renderer {
   struct Picture {
     GLuint fbo = 0, texture = 0, stencil = 0;
     int width = 0, height = 0;
-    std::vector<double> key;  // the view, and every layer's revision and style
+    Vec2 center{0.0};         // the view's centre it was drawn about
+    std::vector<double> key;  // the view's scale and size, and every layer's revision and style
   };
+  /// Pixels a picture extends beyond the view on every side: pans within it cost no redraw.
+  static constexpr int kPictureMargin = 256;
   void drawLayer(const Scene& scene, const Layer& layer, const Camera& camera, float pixel_ratio);
   void drawPicture(const Scene& scene, std::list<Layer>::const_iterator first,
                    std::list<Layer>::const_iterator end, const Camera& camera, float pixel_ratio,
