@@ -27,7 +27,7 @@ void subdomainsPanel(Viewer& v) {
     ImGui::SetTooltip("The decomposition without merging narrow pieces (as the coarse mesh is made)");
 
   const std::vector<MatDomain>& domains = s.subdomainDomains();
-  int sides[2] = {0, 0}, touched[4] = {0, 0, 0, 0};
+  int sides[2] = {0, 0}, touched[kRuleCount] = {};
   for (const MatDomain& d : domains)
     for (const Subdomain& sd : d.decomposition.subdomains) {
       ++sides[sd.sides == 3 ? 0 : 1];
@@ -46,9 +46,10 @@ void subdomainsPanel(Viewer& v) {
     colorBar(radiusColor, "0", right);
   }
   ImGui::TextDisabled("outlined: changed by a rule");
-  const Rule rules[] = {Rule::MergedShortBranch, Rule::MergedNarrowTriangle, Rule::JoinedShortElements,
-                        Rule::RemovedReflexRegion};
-  for (int i = 0; i < 4; ++i) {
+  const Rule rules[kRuleCount] = {Rule::MergedShortBranch, Rule::MergedNarrowTriangle,
+                                  Rule::JoinedShortElements, Rule::RemovedReflexRegion,
+                                  Rule::KilledShortBranch};
+  for (int i = 0; i < kRuleCount; ++i) {
     const Color c = ruleColor(i);
     ImGui::TextColored({c.r, c.g, c.b, 1.0f}, "%s: %d", ruleName(rules[i]), touched[i]);
   }

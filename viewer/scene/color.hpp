@@ -89,11 +89,14 @@ inline Color qualityColor(double u) {
 }
 
 /// The outline colour of a subdomain changed by a processing rule, by the rule's bit index (Rule's
-/// order: merged short branch, merged narrow triangle, joined short elements, removed reflex region).
+/// order: merged short branch, merged narrow triangle, joined short elements, removed reflex region,
+/// killed short branch).
+inline constexpr int kRuleCount = 5;
 inline Color ruleColor(int bit) {
-  constexpr Color colors[] = {Color::rgb8(255, 80, 200), Color::rgb8(255, 60, 60), Color::rgb8(90, 255, 120),
-                              Color::rgb8(250, 250, 90)};
-  return colors[std::clamp(bit, 0, 3)];
+  constexpr Color colors[kRuleCount] = {Color::rgb8(255, 80, 200), Color::rgb8(255, 60, 60),
+                                        Color::rgb8(90, 255, 120), Color::rgb8(250, 250, 90),
+                                        Color::rgb8(80, 220, 255)};
+  return colors[std::clamp(bit, 0, kRuleCount - 1)];
 }
 
 /// A fill colour per boundary element for the Voronoi regions: hues a golden angle apart, so the
