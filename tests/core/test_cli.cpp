@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -218,6 +219,30 @@ TEST_CASE("cli: mat writes the rectangle's medial axis as JSON and as SVG") {
   CHECK(svg.find("<svg") != std::string::npos);
   CHECK(svg.find("</svg>") != std::string::npos);
   CHECK(dir.files() == 2);
+}
+
+TEST_CASE("cli: mat --samples full is the default, ends keeps two samples a branch, none drops them") {
+  const TempDir dir("mat-samples");
+  const std::string input = std::string(MATMESH_ASSETS) + "/cam.json";
+  std::map<std::string, nlohmann::json> docs;
+  for (const std::string option : {"", " --samples full", " --samples ends", " --samples none"}) {
+    const std::string out = (dir.path / ("cam" + std::to_string(docs.size()) + ".json")).string();
+    REQUIRE(run("mat " + input + option + " -o " + out).code == 0);
+    docs[option] = nlohmann::json::parse(slurp(out));
+  }
+  CHECK(docs[""] == docs[" --samples full"]);
+  REQUIRE(docs[""]["branches"].size() == docs[" --samples ends"]["branches"].size());
+  for (size_t i = 0; i < docs[""]["branches"].size(); ++i) {
+    const auto& full = docs[""]["branches"][i]["samples"];
+    const auto& ends = docs[" --samples ends"]["branches"][i]["samples"];
+    REQUIRE(ends.size() == 2);
+    CHECK(ends[0] == full.front());
+    CHECK(ends[1] == full.back());
+    CHECK_FALSE(docs[" --samples none"]["branches"][i].contains("samples"));
+  }
+  CHECK(docs[""]["regions"] == docs[" --samples none"]["regions"]);
+  CHECK(run("mat " + input + " --samples some -o " + (dir.path / "x.json").string()).code == 2);
+  CHECK(dir.files() == 4);
 }
 
 TEST_CASE("cli: mat on bad input gives exit code 1, one error line naming the file, and writes nothing") {

@@ -309,3 +309,22 @@ TEST_CASE("mat io: writeFile replaces the file whole and leaves nothing behind o
   CHECK_FALSE(std::filesystem::exists(missing));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("mat io: writeStreamedFile leaves neither file nor .part when the writer throws, keeps the old one") {
+  const auto dir = std::filesystem::temp_directory_path() / ("matmesh-mat-stream-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "out.json").string();
+  io::writeStreamedFile(path, [](std::ostream& out) { out << "whole"; });
+  CHECK_THROWS_AS(io::writeStreamedFile(path,
+                                        [](std::ostream& out) {
+                                          out << "half";
+                                          throw std::invalid_argument("stop");
+                                        }),
+                  std::invalid_argument);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str() == "whole");
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
+  std::filesystem::remove_all(dir);
+}

@@ -5,6 +5,7 @@
 #include <matmesh/shape.hpp>
 #include <matmesh/validate.hpp>
 
+#include <functional>
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
@@ -62,5 +63,9 @@ std::string readFile(const std::string& path);
 /// Writes `text` to `path` through a temporary file (`path` + ".part") renamed into place, so a failure
 /// leaves no half-written file; throws Error("PATH: cannot write …").
 void writeFile(const std::string& path, const std::string& text);
+
+/// The same with the text that `write` puts on the temporary file's stream (nothing held in memory); an
+/// exception from `write` removes the temporary file and is rethrown.
+void writeStreamedFile(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 }  // namespace matmesh::io

@@ -9,15 +9,28 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
 namespace matmesh::io {
 
+/// Which samples of the MA branches a JSON document carries (`matmesh mat --samples`): Full, all of
+/// sampleBranch's; Ends, only its first and last (the branch points with their r); None, no "samples"
+/// key. The regions' boundaries are written whole in each case.
+enum class MatSamples { None, Ends, Full };
+
 /// The medial axes of the domains (regions) of one file as one JSON document, all indices global
 /// (domain 0's elements first, then domain 1's, ...) and every entry naming its domain (schema in the
-/// README). Curves are sampled within kMatSampleTolerance of each domain's diagonal. Every axis must be
-/// without error (std::invalid_argument otherwise).
+/// README), streamed to `out` as one line and a newline: with Full samples, the bytes of
+/// matToJson(...).dump() + "\n", without building the tree. Curves are sampled within
+/// kMatSampleTolerance of each domain's diagonal. Every axis must be without error
+/// (std::invalid_argument otherwise, before anything is written); a `file` that is not UTF-8 throws
+/// nlohmann::json's type_error, as its dump() does.
+void writeMatJson(std::ostream& out, const std::vector<MedialAxis>& domains, const std::string& file,
+                  double threshold_angle_deg, MatSamples samples = MatSamples::Full);
+
+/// The same document as a tree (writeMatJson's text parsed back), for programs that edit it.
 nlohmann::json matToJson(const std::vector<MedialAxis>& domains, const std::string& file,
                          double threshold_angle_deg);
 

@@ -6,9 +6,7 @@
 #include <matmesh/mat_io.hpp>
 #include <matmesh/pipeline.hpp>
 
-#include <nlohmann/json.hpp>
-
-#include <iostream>
+#include <map>
 
 namespace matmesh::cli {
 namespace {
@@ -17,16 +15,24 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// Everything is computed and formatted before the output file is touched.
-void runMat(const std::string& input, const std::string& output, const pipeline::Params& params) {
+const std::map<std::string, io::MatSamples> kSampleNames{
+    {"none", io::MatSamples::None}, {"ends", io::MatSamples::Ends}, {"full", io::MatSamples::Full}};
+
+// Everything is computed before the output file is touched; the JSON is streamed to a temporary file
+// that replaces the output only once it is whole.
+void runMat(const std::string& input, const std::string& output, const pipeline::Params& params,
+            io::MatSamples samples) {
   pipeline::Result r = pipeline::run({input}, params);
   if (!report(r)) return;
   std::vector<MedialAxis> axes;
   for (pipeline::Region& region : r.regions) axes.push_back(std::move(region.axis));
-  const std::string text = endsWith(output, ".svg")
-                               ? io::matToSvg(axes, input)
-                               : io::matToJson(axes, input, params.mat.threshold_angle_deg).dump() + "\n";
-  io::writeFile(output, text);
+  if (endsWith(output, ".svg")) {
+    io::writeFile(output, io::matToSvg(axes, input));
+    return;
+  }
+  io::writeStreamedFile(output, [&](std::ostream& out) {
+    io::writeMatJson(out, axes, input, params.mat.threshold_angle_deg, samples);
+  });
 }
 
 }  // namespace
@@ -38,6 +44,7 @@ void addMat(CLI::App& app) {
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto params = std::make_shared<pipeline::Params>();
+  auto samples = std::make_shared<io::MatSamples>(io::MatSamples::Full);
   params->until = pipeline::Stage::Mat;
   const CLI::Validator json_or_svg(
       [](std::string& s) {
@@ -57,7 +64,12 @@ void addMat(CLI::App& app) {
                   "Curve approximation tolerance, relative to the bounding-box diagonal")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->callback([=] { reportingErrors(*input, [&] { runMat(*input, *output, *params); }); });
+  cmd->add_option("--samples", *samples,
+                  "Samples of each MA branch in .json output: full (the polyline), ends (its branch points "
+                  "only) or none")
+      ->transform(CLI::CheckedTransformer(kSampleNames))
+      ->default_str("full");
+  cmd->callback([=] { reportingErrors(*input, [&] { runMat(*input, *output, *params, *samples); }); });
 }
 
 }  // namespace matmesh::cli

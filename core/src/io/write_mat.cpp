@@ -1,5 +1,6 @@
-// Writers of the medial axis transform (Gursoy & Patrikalakis 3.1-3.4): the JSON document and the SVG
-// picture of `matmesh mat`, with the exact branch curves (conics) as the polylines of mat_sample.hpp.
+// Writers of the medial axis transform (Gursoy & Patrikalakis 3.1-3.4): the JSON document, streamed, and
+// the SVG picture of `matmesh mat`, with the exact branch curves (conics) as the polylines of
+// mat_sample.hpp.
 #include <matmesh/io.hpp>
 #include <matmesh/mat_io.hpp>
 #include <matmesh/mat_sample.hpp>
@@ -16,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <string_view>
 #include <stdexcept>
 
 namespace matmesh::io {
@@ -61,13 +64,109 @@ const char* jsonName(BranchPoint::Kind k) {
   return "?";
 }
 
-json point(Vec2 p) { return json::array({p.x, p.y}); }
+// A JSON text as nlohmann::json's compact dump() writes it, streamed: no tree is built. Keys come in the
+// order the caller writes them, which must be the sorted order json's std::map gives; numbers are written
+// by json's own Grisu2 (detail::to_chars), so the bytes are those of the DOM's dump. Text goes to `out`
+// in chunks of about 1 MiB.
+class JsonStream {
+ public:
+  explicit JsonStream(std::ostream& out) : out_(out) { buf_.reserve(kChunk + 4096); }
+  JsonStream(const JsonStream&) = delete;
+  JsonStream& operator=(const JsonStream&) = delete;
 
-template <class Ids>
-json shifted(const Ids& ids, int offset) {
-  json out = json::array();
-  for (int i : ids) out.push_back(i + offset);
-  return out;
+  void open(char bracket) {
+    separate();
+    buf_ += bracket;
+    first_ = true;
+  }
+  void close(char bracket) {
+    buf_ += bracket;
+    first_ = false;
+    if (buf_.size() >= kChunk) flush();
+  }
+  void key(std::string_view k) {
+    separate();
+    buf_ += '"';
+    buf_ += k;
+    buf_ += "\":";
+    first_ = true;
+  }
+  void value(double v) {
+    separate();
+    if (!std::isfinite(v)) {
+      buf_ += "null";
+      return;
+    }
+    char text[64];
+    buf_.append(text, nlohmann::detail::to_chars(text, text + sizeof text, v));
+  }
+  void value(int v) {
+    separate();
+    char text[16];
+    buf_.append(text, std::to_chars(text, text + sizeof text, v).ptr);
+  }
+  void value(bool v) {
+    separate();
+    buf_ += v ? "true" : "false";
+  }
+  /// A name of the format (ASCII, nothing to escape).
+  void name(const char* s) {
+    separate();
+    buf_ += '"';
+    buf_ += s;
+    buf_ += '"';
+  }
+  /// Any string, escaped as json escapes it (and rejected as json rejects invalid UTF-8).
+  void text(const std::string& s) {
+    separate();
+    buf_ += json(s).dump();
+  }
+  void point(Vec2 p) {
+    open('[');
+    value(p.x);
+    value(p.y);
+    close(']');
+  }
+  template <class Ids>
+  void shifted(const Ids& ids, int offset) {
+    open('[');
+    for (int i : ids) value(i + offset);
+    close(']');
+  }
+  /// The closing newline (the document is one line), and everything still buffered to the stream.
+  void finish() {
+    buf_ += '\n';
+    flush();
+  }
+
+ private:
+  void flush() {
+    out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    buf_.clear();
+  }
+  static constexpr size_t kChunk = size_t{1} << 20;
+  void separate() {
+    if (!first_) buf_ += ',';
+    first_ = false;
+  }
+  std::ostream& out_;
+  std::string buf_;
+  bool first_ = true;  // no comma before the next key or value
+};
+
+// A branch's first and last samples (sampleBranch's, without the ones between): its branch points, or
+// for a closed branch the curve at t0 and t1.
+std::array<glm::dvec3, 2> branchEnds(const MedialAxis& m, int branch) {
+  const MaBranch& b = m.branches[branch];
+  auto end = [&](int point, double t) {
+    if (point < 0) {
+      const Vec2 p = b.at(t);
+      return glm::dvec3{p.x, p.y, b.radius(t)};
+    }
+    const BranchPoint& bp = m.branch_points[point];
+    return glm::dvec3{bp.position.x, bp.position.y, bp.h};
+  };
+  return {end(b.start, b.t0), end(b.end, b.t1)};
 }
 
 // ---- SVG ----
@@ -189,75 +288,178 @@ std::string polylinePoints(const std::vector<glm::dvec3>& s, const Frame& f) {
 
 }  // namespace
 
-json matToJson(const std::vector<MedialAxis>& domains, const std::string& file, double threshold_angle_deg) {
+void writeMatJson(std::ostream& out, const std::vector<MedialAxis>& domains, const std::string& file,
+                  double threshold_angle_deg, MatSamples samples) {
   requireNoError(domains);
-  json elements = json::array(), points = json::array(), branches = json::array(), regions = json::array();
-  struct Stage {
-    double h;
-    int domain;
-    json branch_points;
-  };
-  std::vector<Stage> stages;
-  int e0 = 0, p0 = 0, b0 = 0;  // where this domain's indices start in the global numbering
-  for (int d = 0; d < static_cast<int>(domains.size()); ++d) {
+  const int n = static_cast<int>(domains.size());
+  // Where each domain's indices start in the global numbering.
+  std::vector<int> e0(n + 1, 0), p0(n + 1, 0), b0(n + 1, 0);
+  for (int d = 0; d < n; ++d) {
+    e0[d + 1] = e0[d] + static_cast<int>(domains[d].elements.size());
+    p0[d + 1] = p0[d] + static_cast<int>(domains[d].branch_points.size());
+    b0[d + 1] = b0[d] + static_cast<int>(domains[d].branches.size());
+  }
+  JsonStream w(out);
+  // Every object's keys in sorted order (see JsonStream).
+  w.open('{');
+  w.key("branch_points");
+  w.open('[');
+  for (int d = 0; d < n; ++d) {
+    for (const BranchPoint& p : domains[d].branch_points) {
+      w.open('{');
+      w.key("branches");
+      w.shifted(p.branches, b0[d]);
+      w.key("domain");
+      w.value(d);
+      w.key("elements");
+      w.shifted(p.elements, e0[d]);
+      w.key("h");
+      w.value(p.h);
+      w.key("kind");
+      w.name(jsonName(p.kind));
+      w.key("x");
+      w.value(p.position.x);
+      w.key("y");
+      w.value(p.position.y);
+      w.close('}');
+    }
+  }
+  w.close(']');
+  w.key("branches");
+  w.open('[');
+  for (int d = 0; d < n; ++d) {
     const MedialAxis& m = domains[d];
     const double tol = sampleTolerance(m);
-    for (const auto& e : m.elements) {
-      json j{{"kind", elementName(e.kind)},  {"domain", d},          {"loop", e.loop},
-             {"element", e.element},      {"start", point(e.start)}, {"end", point(e.end)}};
-      if (e.kind == MatElement::Kind::Arc) {
-        j["center"] = point(e.center);
-        j["radius"] = e.radius;
-        j["ccw"] = e.ccw;
-      }
-      elements.push_back(std::move(j));
-    }
-    for (const auto& p : m.branch_points) {
-      points.push_back({{"kind", jsonName(p.kind)},
-                        {"domain", d},
-                        {"x", p.position.x},
-                        {"y", p.position.y},
-                        {"h", p.h},
-                        {"elements", shifted(p.elements, e0)},
-                        {"branches", shifted(p.branches, b0)}});
-    }
     for (int i = 0; i < static_cast<int>(m.branches.size()); ++i) {
       const MaBranch& b = m.branches[i];
-      json samples = json::array();
-      for (const auto& s : sampleBranch(m, i, tol)) samples.push_back(json::array({s.x, s.y, s.z}));
-      branches.push_back({{"domain", d},
-                          {"elements", json::array({b.element_a + e0, b.element_b + e0})},
-                          {"curve", kindName(b.curve.kind)},
-                          {"voronoi_edge", b.voronoi_edge},
-                          {"start", b.start < 0 ? -1 : b.start + p0},
-                          {"end", b.end < 0 ? -1 : b.end + p0},
-                          {"samples", std::move(samples)}});
+      w.open('{');
+      w.key("curve");
+      w.name(kindName(b.curve.kind));
+      w.key("domain");
+      w.value(d);
+      w.key("elements");
+      w.open('[');
+      w.value(b.element_a + e0[d]);
+      w.value(b.element_b + e0[d]);
+      w.close(']');
+      w.key("end");
+      w.value(b.end < 0 ? -1 : b.end + p0[d]);
+      if (samples != MatSamples::None) {
+        w.key("samples");
+        w.open('[');
+        auto sample = [&](const glm::dvec3& s) {
+          w.open('[');
+          w.value(s.x);
+          w.value(s.y);
+          w.value(s.z);
+          w.close(']');
+        };
+        if (samples == MatSamples::Ends) {
+          for (const auto& s : branchEnds(m, i)) sample(s);
+        } else {
+          for (const auto& s : sampleBranch(m, i, tol)) sample(s);
+        }
+        w.close(']');
+      }
+      w.key("start");
+      w.value(b.start < 0 ? -1 : b.start + p0[d]);
+      w.key("voronoi_edge");
+      w.value(b.voronoi_edge);
+      w.close('}');
     }
-    for (int r = 0; r < static_cast<int>(m.regions.size()); ++r) {
-      json boundary = json::array();
-      for (Vec2 p : sampleRegion(m, r, tol)) boundary.push_back(point(p));
-      regions.push_back(
-          {{"domain", d}, {"element", m.regions[r].element + e0}, {"boundary", std::move(boundary)}});
-    }
-    for (const auto& s : m.stages) stages.push_back({s.h, d, shifted(s.branch_points, p0)});
-    e0 += static_cast<int>(m.elements.size());
-    p0 += static_cast<int>(m.branch_points.size());
-    b0 += static_cast<int>(m.branches.size());
   }
+  w.close(']');
+  w.key("elements");
+  w.open('[');
+  for (int d = 0; d < n; ++d) {
+    for (const MatElement& e : domains[d].elements) {
+      const bool arc = e.kind == MatElement::Kind::Arc;
+      w.open('{');
+      if (arc) {
+        w.key("ccw");
+        w.value(e.ccw);
+        w.key("center");
+        w.point(e.center);
+      }
+      w.key("domain");
+      w.value(d);
+      w.key("element");
+      w.value(e.element);
+      w.key("end");
+      w.point(e.end);
+      w.key("kind");
+      w.name(elementName(e.kind));
+      w.key("loop");
+      w.value(e.loop);
+      if (arc) {
+        w.key("radius");
+        w.value(e.radius);
+      }
+      w.key("start");
+      w.point(e.start);
+      w.close('}');
+    }
+  }
+  w.close(']');
+  w.key("file");
+  w.text(file);
+  w.key("format");
+  w.name("matmesh-mat");
+  w.key("regions");
+  w.open('[');
+  for (int d = 0; d < n; ++d) {
+    const MedialAxis& m = domains[d];
+    const double tol = sampleTolerance(m);
+    for (int r = 0; r < static_cast<int>(m.regions.size()); ++r) {
+      w.open('{');
+      w.key("boundary");
+      w.open('[');
+      for (Vec2 p : sampleRegion(m, r, tol)) w.point(p);
+      w.close(']');
+      w.key("domain");
+      w.value(d);
+      w.key("element");
+      w.value(m.regions[r].element + e0[d]);
+      w.close('}');
+    }
+  }
+  w.close(']');
   // One grass fire over the whole drawing: the domains' offset stages in ascending h.
-  std::stable_sort(stages.begin(), stages.end(), [](const Stage& a, const Stage& b) { return a.h < b.h; });
-  json stage_list = json::array();
-  for (auto& s : stages)
-    stage_list.push_back({{"h", s.h}, {"domain", s.domain}, {"branch_points", std::move(s.branch_points)}});
-  return {{"format", "matmesh-mat"},
-          {"version", 1},
-          {"file", file},
-          {"threshold_angle", threshold_angle_deg},
-          {"elements", std::move(elements)},
-          {"branch_points", std::move(points)},
-          {"branches", std::move(branches)},
-          {"regions", std::move(regions)},
-          {"stages", std::move(stage_list)}};
+  struct Stage {
+    int domain;
+    const OffsetStage* stage;
+  };
+  std::vector<Stage> stages;
+  for (int d = 0; d < n; ++d) {
+    for (const OffsetStage& s : domains[d].stages) stages.push_back({d, &s});
+  }
+  std::stable_sort(stages.begin(), stages.end(),
+                   [](const Stage& a, const Stage& b) { return a.stage->h < b.stage->h; });
+  w.key("stages");
+  w.open('[');
+  for (const Stage& s : stages) {
+    w.open('{');
+    w.key("branch_points");
+    w.shifted(s.stage->branch_points, p0[s.domain]);
+    w.key("domain");
+    w.value(s.domain);
+    w.key("h");
+    w.value(s.stage->h);
+    w.close('}');
+  }
+  w.close(']');
+  w.key("threshold_angle");
+  w.value(threshold_angle_deg);
+  w.key("version");
+  w.value(1);
+  w.close('}');
+  w.finish();
+}
+
+json matToJson(const std::vector<MedialAxis>& domains, const std::string& file, double threshold_angle_deg) {
+  std::ostringstream text;
+  writeMatJson(text, domains, file, threshold_angle_deg, MatSamples::Full);
+  return json::parse(text.str());
 }
 
 std::string matToSvg(const std::vector<MedialAxis>& domains, const std::string& title) {
@@ -434,21 +636,34 @@ std::string matToSvg(const std::vector<MedialAxis>& domains, const std::string& 
 }
 
 void writeFile(const std::string& path, const std::string& text) {
+  writeStreamedFile(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
+}
+
+void writeStreamedFile(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::string temp = path + ".part";
+  auto removeTemp = [&] {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+  };
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (out) out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    try {
+      if (out) write(out);
+    } catch (...) {
+      out.close();
+      removeTemp();
+      throw;
+    }
     if (!out || !out.flush()) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
+      out.close();
+      removeTemp();
       throw Error(path + ": cannot write the file");
     }
   }
   std::error_code ec;
   std::filesystem::rename(temp, path, ec);
   if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
+    removeTemp();
     throw Error(path + ": cannot write the file: " + ec.message());
   }
 }
