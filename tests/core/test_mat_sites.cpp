@@ -151,3 +151,22 @@ TEST_CASE("mat sites: bisector kinds follow the element pair") {
   CHECK(corridor.curve.at(7.0).y == doctest::Approx(1.0));
   CHECK(corridor.r(corridor.curve, 7.0) == doctest::Approx(2.0));
 }
+
+TEST_CASE("mat sites: a conic is written about the centre nearer its branch (focusSite)") {
+  const double reach = 2.0;  // the shape's diagonal
+  const Site point = Site::point({0, 0});
+  const Site flat_concave = Site::circle({0, 2e4}, 2e4 - 0.001, 1), flat_convex = Site::circle({0, -2e4}, 2e4, -1);
+  const Site fillet = Site::circle({0, 0.5}, 0.1, -1), hole = Site::circle({0, -0.5}, 0.05, 1);
+  const Site small_hole = Site::circle({1, 0}, 0.01, 1);
+  // A nearly straight arc's far centre never: the point or the small circle.
+  CHECK(&mat::focusSite(flat_concave, point, reach) == &point);
+  CHECK(&mat::focusSite(point, flat_concave, reach) == &point);
+  CHECK(&mat::focusSite(flat_convex, point, reach) == &point);
+  CHECK(&mat::focusSite(flat_concave, hole, reach) == &hole);
+  CHECK(&mat::focusSite(flat_convex, hole, reach) == &hole);
+  // A small convex arc, about whose centre its branch ends, before a point or a hole.
+  CHECK(&mat::focusSite(point, fillet, reach) == &fillet);
+  CHECK(&mat::focusSite(hole, fillet, reach) == &fillet);
+  // The smaller of two concave ones.
+  CHECK(&mat::focusSite(hole, small_hole, reach) == &small_hole);
+}

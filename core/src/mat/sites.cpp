@@ -311,6 +311,16 @@ const Site& touchingSite(const Site& a, const Site& b) {
   return bend(a) >= bend(b) ? a : b;
 }
 
+const Site& focusSite(const Site& a, const Site& b, double reach) {
+  const bool convex_a = a.sigma < 0, convex_b = b.sigma < 0;
+  if (convex_a) reach = std::min(reach, a.radius);
+  if (convex_b) reach = std::min(reach, b.radius);
+  auto farthest = [&](const Site& s, bool convex) { return convex ? s.radius : s.radius + reach; };
+  const double fa = farthest(a, convex_a), fb = farthest(b, convex_b);
+  if (fa != fb) return fa < fb ? a : b;
+  return convex_b && !convex_a ? b : a;
+}
+
 Vec2 normalAt(const Site& s, Vec2 q) { return s.kind == Site::Kind::Line ? s.n : materialNormal(s, q); }
 
 Bisector bisector(const Site& a, const Site& b, double tol) {

@@ -64,6 +64,15 @@ Bisector bisector(const Site& a, const Site& b, double tol);
 /// two nearly tangent circles passes about √(gap·R) off the joint.
 const Site& touchingSite(const Site& a, const Site& b);
 
+/// Of two circular sites, the one whose centre the conic between them is written about (bisector(focus,
+/// other)): the one nearer the branch at worst, as polar coordinates about a focus at distance ρ round a
+/// conic's computed distance by about ρ² / (its gap) ulps. A point on the branch lies ρ = R - r from a
+/// convex circle's centre and R + r from a concave one's (a point: R = 0), r at most `reach` (the
+/// largest radius the shape allows) and, beside a convex circle, at most its radius. So a point or a
+/// small hole, never the far centre of a nearly straight arc; of circles alike in size the convex one,
+/// about whose centre its branch ends (see touchingSite), the smaller of two convex or two concave.
+const Site& focusSite(const Site& a, const Site& b, double reach);
+
 /// The unit normal into the material at a point q of a site's curve (a line's normal anywhere).
 Vec2 normalAt(const Site& s, Vec2 q);
 

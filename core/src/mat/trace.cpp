@@ -936,10 +936,11 @@ struct Tracer {
       b.ok = true;
       return b;
     }
-    // The conic about the centre of the circle bending more: a branch of a convex arc ends at its
+    // The conic about the centre nearer the branch (focusSite): a branch of a convex arc ends at its
     // centre at the latest, where a thin conic (nearly tangent circles) wraps round its focus, and
-    // polar coordinates about the other focus would lose there what the cosine keeps of its angle.
-    const bool swap = a.circular() && c.circular() && &mat::touchingSite(a, c) == &c;
+    // polar coordinates about the other focus would lose there what the cosine keeps of its angle;
+    // about the far centre of a nearly straight arc, r would lose digits as its radius squared.
+    const bool swap = a.circular() && c.circular() && &mat::focusSite(a, c, diag) == &c;
     mat::Bisector b = swap ? mat::bisector(c, a, tol) : mat::bisector(a, c, tol);
     // Sites touching within the tolerance give the normal at their touching point; from a vertex the
     // elements share, that point is the vertex (a nearly tangent arc would put it a little off), and
