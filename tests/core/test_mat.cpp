@@ -148,3 +148,28 @@ TEST_CASE("mat: a regular 40-gon's axis meets in one point of all 40 sides") {
   CHECK(m.branch_points[centre].branches.size() == 40);
   CHECK(medialBranches(m) == 40);
 }
+
+// Issue 19, item 4: every branch from a vertex of a regular polygon ends at its centre, which is
+// computed again from each three consecutive sides, farther apart than near() as n grows. Those
+// positions are found as the known vertex (the tracer's vertexOfThree) and its disc, holding every
+// side, is not searched again by each of the n branches.
+TEST_CASE("mat: a regular 20,000-gon's axis is n branches into points at its centre holding all sides") {
+  const int n = 20000;
+  const Shape s{test::regularPolygon({0, 0}, 1, n), {}};
+  const MedialAxis m = computeMedialAxis(s, {.threshold_angle_deg = 180});
+  REQUIRE(test::axisProblems(m) == "");
+  const double apothem = std::cos(kPi / n);
+  std::vector<bool> at_centre(m.elements.size(), false);
+  int interior = 0;
+  for (const BranchPoint& p : m.branch_points) {
+    if (p.kind == BranchPoint::Kind::ConvexVertex) continue;
+    ++interior;
+    CHECK(norm(p.position) <= 1e-6);
+    CHECK(p.h == doctest::Approx(apothem).epsilon(1e-7));
+    for (int e : p.elements) at_centre[e] = true;
+  }
+  CHECK(interior >= 1);
+  CHECK(std::count(at_centre.begin(), at_centre.end(), true) == n);
+  CHECK(count(m, BranchPoint::Kind::ConvexVertex) == n);
+  CHECK(medialBranches(m) >= n);
+}

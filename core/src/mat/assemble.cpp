@@ -10,6 +10,7 @@
 #include <matmesh/curves.hpp>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <sstream>
 
@@ -281,10 +282,27 @@ MedialAxis assemble(std::vector<MatElement> elements, Diagram d, double tol, con
       out_region[k] = zeroLength(h) ? -1 : h.region;
     }
   }
+  // A wide point's half-edges by region, so that `leaving` finds one in O(log k): at a regular
+  // polygon's centre each of its k half-edges, and each arriving there, looked through all k.
+  constexpr int kWide = 16;
+  for (size_t p = 0; p + 1 < first_out.size(); ++p) {
+    const int lo = first_out[p], hi = first_out[p + 1];
+    if (hi - lo <= kWide) continue;
+    std::vector<std::pair<int, int>> by_region;
+    for (int k = lo; k < hi; ++k) by_region.push_back({out_region[k], out_edges[k]});
+    std::sort(by_region.begin(), by_region.end());
+    for (int k = lo; k < hi; ++k) std::tie(out_region[k], out_edges[k]) = by_region[k - lo];
+  }
   const int none = nh;
   auto leaving = [&](int region, int origin) {
     if (origin < 0) return none;
-    for (int k = first_out[origin]; k < first_out[origin + 1]; ++k) {
+    const int lo = first_out[origin], hi = first_out[origin + 1];
+    if (hi - lo > kWide) {
+      const int k = static_cast<int>(std::lower_bound(out_region.begin() + lo, out_region.begin() + hi, region) -
+                                     out_region.begin());
+      return k < hi && out_region[k] == region ? out_edges[k] : none;
+    }
+    for (int k = lo; k < hi; ++k) {
       if (out_region[k] == region) return out_edges[k];
     }
     return none;

@@ -306,13 +306,7 @@ struct Tracer {
   int slotAt(int id, int a, int b) const {
     const NodeElements& order = nodes[id].elements;
     if (order.size() <= kWideNode) return slotOf(order, a, b);
-    const auto& positions = wide_slots.at(id);
-    const int k = static_cast<int>(order.size());
-    for (auto it = std::lower_bound(positions.begin(), positions.end(), std::pair{a, -1});
-         it != positions.end() && it->first == a; ++it) {
-      if (order[(it->second + 1) % k] == b) return it->second;
-    }
-    return -1;
+    return slotOf(order, wide_slots.at(id), a, b);
   }
   // Keeps wide_slots for node id, whose elements are new.
   void indexSlots(int id) {
@@ -321,10 +315,24 @@ struct Tracer {
       wide_slots.erase(id);
       return;
     }
-    auto& positions = wide_slots[id];
-    positions.clear();
+    wide_slots[id] = positionsOf(order);
+  }
+  // The (element, slot) pairs of an order, ascending.
+  static std::vector<std::pair<int, int>> positionsOf(const NodeElements& order) {
+    std::vector<std::pair<int, int>> positions;
+    positions.reserve(order.size());
     for (int s = 0; s < static_cast<int>(order.size()); ++s) positions.push_back({order[s], s});
     std::sort(positions.begin(), positions.end());
+    return positions;
+  }
+  // slotOf with the order's positions, in O(log k).
+  static int slotOf(const NodeElements& order, const std::vector<std::pair<int, int>>& positions, int a, int b) {
+    const int k = static_cast<int>(order.size());
+    for (auto it = std::lower_bound(positions.begin(), positions.end(), std::pair{a, -1});
+         it != positions.end() && it->first == a; ++it) {
+      if (order[(it->second + 1) % k] == b) return it->second;
+    }
+    return -1;
   }
 
   static int slotOf(const NodeElements& order, int a, int b) {
@@ -335,22 +343,48 @@ struct Tracer {
     return -1;
   }
 
-  // Node `id`'s elements and those of `more` not among them, counter-clockwise around it.
-  NodeElements orderWith(int id, const NodeElements& more) const {
+  // The elements of `more` not among `have`: in O((k + m) log k) where `have` is wide (a regular
+  // polygon's centre merged with the elements of the nodes folded into it).
+  static NodeElements notAmong(const NodeElements& have, const NodeElements& more) {
+    NodeElements out;
+    if (have.size() <= kWideNode) {
+      for (int e : more) {
+        if (std::find(have.begin(), have.end(), e) == have.end()) out.push_back(e);
+      }
+      return out;
+    }
+    std::vector<int> sorted(have.begin(), have.end());
+    std::sort(sorted.begin(), sorted.end());
+    for (int e : more) {
+      if (!std::binary_search(sorted.begin(), sorted.end(), e)) out.push_back(e);
+    }
+    return out;
+  }
+
+  // Node `id`'s elements and those of `added` (none among them), counter-clockwise around it.
+  NodeElements orderWith(int id, const NodeElements& added) const {
     const Node& n = nodes[id];
     std::vector<Foot> feet;
     for (int e : n.elements) feet.push_back(footOf(e, n.x));
-    for (int e : more) {
-      if (std::find(n.elements.begin(), n.elements.end(), e) == n.elements.end()) feet.push_back(footOf(e, n.x));
-    }
+    for (int e : added) feet.push_back(footOf(e, n.x));
     return orderFeet(feet);
   }
 
-  // Whether element lists a and b have three elements in common (two computed positions of one
-  // vertex have at least the three it was computed from).
-  static bool shareThree(const NodeElements& a, const NodeElements& b) {
+  // Whether node id has element e: by its positions where it is wide (see slotAt).
+  bool hasElement(int id, int e) const {
+    const NodeElements& order = nodes[id].elements;
+    if (order.size() <= kWideNode) return std::find(order.begin(), order.end(), e) != order.end();
+    const auto& positions = wide_slots.at(id);
+    const auto it = std::lower_bound(positions.begin(), positions.end(), std::pair{e, -1});
+    return it != positions.end() && it->first == e;
+  }
+
+  // Whether three of the elements `around` are node id's (two computed positions of one vertex have at
+  // least the three it was computed from). O(log k) a look-up at a node of k: a regular polygon's
+  // centre is compared with the three elements of each branch arriving there.
+  bool shareThree(const NodeElements& around, int id) const {
     int common = 0;
-    for (int e : a) common += std::find(b.begin(), b.end(), e) != b.end();
+    for (size_t i = 0; i < around.size() && common < 3; ++i) common += hasElement(id, around[i]);
     return common >= 3;
   }
 
@@ -375,6 +409,8 @@ struct Tracer {
       }
     }
     int best = -1;
+    // The nodes near x, each looked at once: a node of many of the k elements is on all their chains.
+    boost::container::small_vector<int, 8> looked;
     for (int i = 0; i < k; ++i) {
       if (i == most || i == next_most) continue;
       for (int l = first_link[around[i]]; l >= 0; l = links[l].next) {
@@ -383,7 +419,9 @@ struct Tracer {
         if (id == except || folded_into[id] >= 0 || distance(m.x, x) > reach(r) || std::abs(m.r - r) > reach(r)) {
           continue;
         }
-        if (shareThree(around, m.elements) && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
+        if (std::find(looked.begin(), looked.end(), id) != looked.end()) continue;
+        looked.push_back(id);
+        if (shareThree(around, id) && (best < 0 || distance(m.x, x) < distance(nodes[best].x, x))) best = id;
       }
     }
     return best;
@@ -394,15 +432,18 @@ struct Tracer {
   // pair is no longer adjacent (the node's branches are inconsistent).
   bool merge(int id, const NodeElements& more) {
     Node& n = nodes[id];
-    for (int e : more) {
-      if (std::find(n.elements.begin(), n.elements.end(), e) == n.elements.end()) link(e, id);
-    }
-    const NodeElements order = orderWith(id, more);
+    const NodeElements added = notAmong(n.elements, more);
+    for (int e : added) link(e, id);
+    const NodeElements order = orderWith(id, added);
     Attached now(order.size(), 0);
     const int k = static_cast<int>(n.elements.size());
+    // A wide node's slots are looked up by position: a regular polygon's centre, merged with the
+    // elements of many branches arriving there, would take O(k) for each of its k slots.
+    const auto positions = order.size() > kWideNode ? positionsOf(order) : std::vector<std::pair<int, int>>();
     for (int s = 0; s < k; ++s) {
       if (!attached.get(id, s)) continue;
-      const int found = slotOf(order, n.elements[s], n.elements[(s + 1) % k]);
+      const int a = n.elements[s], b = n.elements[(s + 1) % k];
+      const int found = positions.empty() ? slotOf(order, a, b) : slotOf(order, positions, a, b);
       if (found < 0) return false;
       now[found] = 1;
     }
@@ -421,7 +462,7 @@ struct Tracer {
     const Node &m = nodes[a], &n = nodes[b];
     if (m.boundary || n.boundary) return false;
     const double spread = reach(std::max(m.r, n.r));
-    return distance(m.x, n.x) <= spread && std::abs(m.r - n.r) <= spread && shareThree(m.elements, n.elements);
+    return distance(m.x, n.x) <= spread && std::abs(m.r - n.r) <= spread && shareThree(m.elements, b);
   }
 
   // Folds node `from` into node `to`, two computed positions of one vertex whose element sets differ
@@ -686,13 +727,32 @@ struct Tracer {
   // (a branch between two of them arriving from elsewhere would not have them adjacent). Its disc is
   // not searched again: at a regular polygon's centre it holds every side, and each of the n branches
   // arriving there solved all n (0.66 / 2.40 / 9.85 s for n = 1,000 / 2,000 / 4,000; 0.08 / 0.13 / 0.17
-  // s without).
-  bool knownEnd(const mat::Bisector& b, double tb, int right, int left, int from, double t_end) const {
+  // s without). The node is the one within near() of the end or else another computed position of the
+  // vertex of the two and `third`, the element that gave the end (vertexOfThree): at the centre of a
+  // regular 10⁵-gon the end's radius was 2.3e-8 off that of the node 2.26e-8 away (near() 2.26e-8),
+  // and 28,501 branches searched discs there.
+  bool knownEnd(const mat::Bisector& b, double tb, int right, int left, int from, double t_end,
+                int third) const {
     const Vec2 pe = b.curve.at(tb);
     if (distance(b.curve.at(t_end), pe) > near()) return false;
+    const double r = b.r(b.curve, tb);
     const int id = findNode(pe, from);
-    if (id < 0 || nodes[id].boundary || std::abs(nodes[id].r - b.r(b.curve, tb)) > near()) return false;
-    return slotAt(id, left, right) >= 0;
+    if (id >= 0 && !nodes[id].boundary && std::abs(nodes[id].r - r) <= near() && slotAt(id, left, right) >= 0) {
+      return true;
+    }
+    return vertexOfThree(pe, r, right, left, third, from) >= 0;
+  }
+
+  // An interior node at another computed position of the vertex of elements `right`, `left` and
+  // `third` (sameVertex: within reach(r) of x, sharing the three) with `right` and `left` adjacent there,
+  // or -1. The vertex of a near-regular polygon's centre, computed from three consecutive sides, lies
+  // farther from the node than near() as n grows (the circumcentre of three nearly collinear points:
+  // beyond it from n ≈ 5·10⁴ on the unit circle), and each branch arriving there would search its
+  // disc, holding every side.
+  int vertexOfThree(Vec2 x, double r, int right, int left, int third, int except) const {
+    if (third < 0) return -1;
+    const int id = sameVertex(x, r, NodeElements{right, left, third}, except);
+    return id >= 0 && slotAt(id, left, right) >= 0 ? id : -1;
   }
 
   // Solves the elements that may end the branch on bisector b from ta to tb (see trace): those reaching
@@ -702,10 +762,10 @@ struct Tracer {
   // Near: within the capsule of the largest radius about a straight piece, or the disc about a curved
   // piece's midpoint wide enough to hold all its discs.
   // `from` is the branch's start node; endFound gives the parameter of the end found so far (tb where
-  // there is none: `found` says whether there is).
-  template <class Solve, class End, class Found>
+  // there is none: `found` says whether there is), endElement the element that gave it (-1: none).
+  template <class Solve, class End, class Found, class EndElement>
   void searchPiece(const mat::Bisector& b, double ta, double tb, int dir, int right, int left, int from,
-                   Solve& solveOnce, End& endFound, Found& found) {
+                   Solve& solveOnce, End& endFound, Found& found, EndElement& endElement) {
     const bool straight = b.curve.kind == MaCurve::Kind::Line;
     // The disc at the end: its elements are solved, and the loops through it walked from them below.
     // Where an end turns up within the piece, the piece is cut there and its (smaller) end disc
@@ -717,7 +777,7 @@ struct Tracer {
       inward.clear();
       pending.clear();
       const Vec2 pe = b.curve.at(tb);
-      if (found() && knownEnd(b, tb, right, left, from, endFound())) {
+      if (found() && knownEnd(b, tb, right, left, from, endFound(), endElement())) {
         inward_radius = -1.0;  // (aroundPoint: no disc searched)
         break;
       }
@@ -1232,9 +1292,13 @@ struct Tracer {
         break;
       }
       double ds = std::min(s_max, best) - done;
-      const bool jump = std::isfinite(best) &&
-                        bis.r(bis.curve, t0 + dir * best) <= 2 * std::max(r_at, min_length) &&
-                        valid(ta, t0 + dir * best);
+      // Straight to the end found where its disc is small, or where it is a known node (knownEnd),
+      // whose disc is not searched: the pieces growing towards a regular polygon's centre searched
+      // ever wider discs, each taking in the boxes of a growing part of the rim (n = 10⁴ / 2·10⁴ /
+      // 3·10⁴: 0.45 / 1.22 / 4.80 s).
+      const bool jump = std::isfinite(best) && valid(ta, t0 + dir * best) &&
+                        (bis.r(bis.curve, t0 + dir * best) <= 2 * std::max(r_at, min_length) ||
+                         knownEnd(bis, t0 + dir * best, right, left, from, t0 + dir * best, bg));
       // The first piece spans the empty start; the growth starts after it, as the end is often just
       // beyond (a reflex vertex's normal across a gap as wide as the gap to its nearest element).
       const bool empty = !jump && pieces == 0 && clear > grow;
@@ -1277,7 +1341,8 @@ struct Tracer {
       const double tb = ta + dir * ds;
       auto endFound = [&] { return std::isfinite(best) ? t0 + dir * best : tb; };
       auto found = [&] { return std::isfinite(best); };
-      if (!empty) searchPiece(bis, ta, tb, dir, right, left, from, solveOnce, endFound, found);
+      auto endElement = [&] { return bg; };
+      if (!empty) searchPiece(bis, ta, tb, dir, right, left, from, solveOnce, endFound, found, endElement);
       done += ds;
       if (leaves && done < best) {
         // Where a foot reaches the end of its element, the element continuing from there is as near:
@@ -1298,7 +1363,7 @@ struct Tracer {
     // longer neighbours and this branch does not exist: the start gets the elements found at it (the
     // new pairs are jobs). Elsewhere around the start they change nothing this branch needs, and the
     // start is left as it is (taking them in would re-pair branches already traced from it).
-    if (!joins.empty() && slotOf(orderWith(from, joins), right, left) < 0) {
+    if (!joins.empty() && slotOf(orderWith(from, notAmong(nodes[from].elements, joins)), right, left) < 0) {
       if (!merge(from, joins)) return fail("branch points of elements that do not fit together", x0);
       return;
     }
@@ -1314,6 +1379,8 @@ struct Tracer {
     // tolerance merges distinct vertices).
     int to = bg < 0 && br == 0.0 ? vertexAt(left, bx) : -1;
     if (to < 0) to = findNode(bx, from);
+    // A known vertex computed again, the pair adjacent there: its disc is not searched again.
+    if (to < 0) to = vertexOfThree(bx, br, right, left, bg, from);
     NodeElements around;
     if (to < 0) {
       around = aroundPoint(bx, br, left, right, bg);
