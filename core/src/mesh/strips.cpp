@@ -600,7 +600,15 @@ class StripMesher {
     for (int i = 1; i < m; ++i) {
       const ColumnEnds& c = inner[i - 1];
       if (same(columns.back(), c.bottom, c.top)) continue;
-      columns.push_back(column(c.bottom, c.top, std::max(2, equation11(i, m, k, l)), c.hb, c.ht));
+      // Equation (11) between the end columns, but in a subdomain longer along the boundary than its
+      // columns (one merged along a chain of elements, an ellipse's half, is much wider inside than
+      // at its ribs) never coarser than the column's own spacing. A narrow one keeps (11): nodes up
+      // its long columns would only cut it into slivers.
+      const double length = distance(mesh_.nodes[c.bottom], mesh_.nodes[c.top]);
+      const int own = !reflex && chain.total() >= length
+                          ? segmentCount(length, c.hb > 0 ? c.hb : c.ht, c.ht) + 1
+                          : 0;
+      columns.push_back(column(c.bottom, c.top, std::max({2, equation11(i, m, k, l), own}), c.hb, c.ht));
       bottom_s.push_back(c.s);
     }
     if (columns.size() > 1 && same(columns.back(), last.front(), last.back())) {
