@@ -115,6 +115,10 @@ TEST_CASE("mesh: squares, regular polygons, discs and rings") {
   meshAndCheck(Shape{test::circle({0, 0}, 2), {test::circle({0.4, 0.2}, 1)}}, {}, "eccentric ring");
   meshAndCheck(Shape{test::rectangle({-2, -2}, {2, 2}), {test::circle({0.3, 0}, 1)}}, {},
                "square with a disc hole");
+  // All of the outer loop's joints are artificial and its pieces narrow: one subdomain round the whole
+  // ring, whose far side does not project onto the boundary in order (its columns cross).
+  meshAndCheck(Shape{test::regularPolygon({0, 0}, 1, 194), {test::regularPolygon({0, 0}, 0.5, 194, kPi / 194)}},
+               {}, "194-gon ring");
   meshAndCheck(roundedRectangle({0, 0}, {6, 3}, 0.7), {}, "rounded rectangle");
   meshAndCheck(roundedRectangle({0, 0}, {6, 2}, 0.99), {}, "nearly a stadium");
 }
@@ -142,15 +146,14 @@ TEST_CASE("mesh: parallel walls, an L, holes a hair apart") {
   }
 }
 
-TEST_CASE("mesh: a finely sampled smooth star (nearly flat joints, regions of tiny elements)") {
-  // The mesh bench's wavy star at 10⁴ vertices on its integer grid: every joint turns by well under a
-  // degree, so feet land a hair off vertices, branch points a hair apart give triangles of no boundary,
-  // and a long thin merged subdomain folds its strips (its far side bends more than straight columns
-  // can follow) and is cut into ears instead.
-  std::seed_seq seed{1u, 0u, 0x57a7u, 10000u};
-  std::mt19937_64 rng(seed);
+namespace {
+
+// The mesh bench's wavy star (bench/mesh_input.cpp) of n vertices on its integer grid: every joint
+// turns by well under a degree.
+Shape wavyStar(int n, uint32_t seed) {
+  std::seed_seq seq{seed, 0u, 0x57a7u, static_cast<uint32_t>(n)};
+  std::mt19937_64 rng(seq);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const int n = 10000;
   const double step = 2 * kPi / n, grid = 1073741824.0, scale = grid / 2 / 1.3;
   Loop loop;
   std::vector<Vec2> points;
@@ -162,7 +165,27 @@ TEST_CASE("mesh: a finely sampled smooth star (nearly flat joints, regions of ti
                      grid);
   }
   for (int i = 0; i < n; ++i) loop.elements.push_back(Line{points[i], points[(i + 1) % n]});
-  meshAndCheck(Shape{loop, {}}, {}, "wavy star of 10^4 vertices");
+  return Shape{loop, {}};
+}
+
+}  // namespace
+
+TEST_CASE("mesh: a finely sampled smooth star (nearly flat joints, regions of tiny elements)") {
+  // At 10^4 vertices feet land a hair off vertices, branch points a hair apart give triangles of no
+  // boundary, and a long thin merged subdomain folds its strips (its far side bends more than straight
+  // columns can follow) and is cut into ears instead.
+  meshAndCheck(wavyStar(10000, 1), {}, "wavy star of 10^4 vertices");
+  // Seed 2 at 3·10^4: two branch points joined by a branch of length zero had their feet on one
+  // element either side of the snap (one on the vertex, one 7e-7 off it), and the sliver between was
+  // in no subdomain.
+  meshAndCheck(wavyStar(30000, 2), {}, "wavy star of 3·10^4 vertices, seed 2");
+}
+
+TEST_CASE("mesh: a 10^5 wavy star (a merged subdomain whose inner ribs fan to one top)") {
+  // A long thin merged subdomain whose far side goes out along one branch and back along another:
+  // its far side does not project in order, and two ribs the rules kept from one top, taken in the
+  // order the rules merged them, made two columns with the same ends and a hole between.
+  meshAndCheck(wavyStar(100000, 1), {}, "wavy star of 10^5 vertices");
 }
 
 TEST_CASE("mesh: seeded random stars with holes") {

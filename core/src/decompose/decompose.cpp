@@ -125,7 +125,9 @@ class Builder {
   Foot foot(int ei, int bp, const HalfEdge& h, int first, int last, bool make = true) {
     const MatElement& e = axis_.elements[ei];
     if (e.kind == MatElement::Kind::ReflexVertex) return {0.0, pointVertex(first)};
-    const Vec2 p = axis_.branch_points[bp].position;
+    // From the point the vertex stands for: coincident branch points (a branch of length zero) whose
+    // feet fell either side of a snap would leave the sliver between them in no subdomain.
+    const Vec2 p = axis_.branch_points[find(bp)].position;
     Vec2 dir{0.0};
     if (isPole(e, bp)) {
       // The limit of the foot along the branch arriving at the centre: the direction from the centre

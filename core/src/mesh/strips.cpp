@@ -349,6 +349,7 @@ class StripMesher {
     for (int i = 0; i <= n; ++i) {
       auto it = kept.find(tops[i]);
       if (it != kept.end()) {
+        const auto from = static_cast<long>(out.size());
         for (int bottom : it->second) {
           double bs = -1.0;
           if (auto v = vertex_s.find(bottom); v != vertex_s.end()) {
@@ -364,6 +365,11 @@ class StripMesher {
           fixed.push_back(1);
           last_s = std::max(last_s, bs);
         }
+        // Ribs a rule kept from one top (merged pieces fanning to it) in the order of their feet, a to b:
+        // the rules merge from b to a, and when the projected feet fall out of order the columns keep
+        // the order they are pushed in (out of order, two columns would fold or meet at both ends).
+        std::stable_sort(out.begin() + from, out.end(),
+                         [](const ColumnEnds& x, const ColumnEnds& y) { return x.s < y.s; });
       } else if (i > 0 && i < n) {
         const double fs = footOf(tops[i], top_branch[i], last_s);
         out.push_back({fs < 0 ? last_s : fs, -1, tops[i], i, 0.0, top_spacing[i]});
@@ -608,7 +614,11 @@ class StripMesher {
     const size_t first_triangle = mesh_.triangles.size();
     for (size_t c = 0; c + 1 < columns.size(); ++c)
       strip(columns[c], columns[c + 1], s, elementUnder(bottom_s[c], bottom_s[c + 1]));
-    if (folded(first_triangle)) clipSubdomain(s, first_triangle, columns, bottom_s, tops);
+    // Columns whose bottoms are out of order along the boundary (a far side that does not project in
+    // order, e.g. round a whole loop) cross: their strips skip boundary nodes even where no triangle
+    // inverts.
+    const bool crossing = !std::is_sorted(bottom_s.begin(), bottom_s.end());
+    if (crossing || folded(first_triangle)) clipSubdomain(s, first_triangle, columns, bottom_s, tops);
     if (reflex) return;
     // Boundary edges, and the feet made here slide along their chain edge between their neighbours.
     std::vector<size_t> feet;  // column indices of the distinct bottoms
