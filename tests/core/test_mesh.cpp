@@ -119,6 +119,11 @@ TEST_CASE("mesh: squares, regular polygons, discs and rings") {
   // ring, whose far side does not project onto the boundary in order (its columns cross).
   meshAndCheck(Shape{test::regularPolygon({0, 0}, 1, 194), {test::regularPolygon({0, 0}, 0.5, 194, kPi / 194)}},
                {}, "194-gon ring");
+  // A round hole small against the spacing round it: each of its two subdomains' halves of the circle
+  // was one segment, a hole of two sides.
+  for (double r : {0.1, 0.5})
+    meshAndCheck(Shape{test::rectangle({-10, -10}, {10, 10}), {test::circle({0.3, 0.1}, r)}}, {},
+                 "small round hole of radius " + std::to_string(r));
   meshAndCheck(roundedRectangle({0, 0}, {6, 3}, 0.7), {}, "rounded rectangle");
   meshAndCheck(roundedRectangle({0, 0}, {6, 2}, 0.99), {}, "nearly a stadium");
 }

@@ -10,6 +10,7 @@
 // (refine.cpp). Linear in the number of triangles: every node is placed by its own strip, no search.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <matmesh/mesh.hpp>
 #include <unordered_map>
 
@@ -284,6 +285,14 @@ class StripMesher {
     return h_[e.v0] + u * (h_[e.v1] - h_[e.v0]);
   }
 
+  // The longest stretch of an arc between two boundary nodes: a quarter turn. A small round hole far
+  // from everything has a spacing longer than its half circle; two subdomains of one segment each
+  // would mesh it as a polygon of two sides, which bounds nothing.
+  double arcStep(const BoundaryChain& c, double s) const {
+    const MatElement& el = axis_.elements[d_.edges[c.edges[c.edgeAt(s)]].element];
+    return el.kind == MatElement::Kind::Arc ? 0.5 * kPi * el.radius : std::numeric_limits<double>::infinity();
+  }
+
   // A column to be: where its bottom is along the boundary, its bottom node (-1: to be made at s), its
   // top node and the index of that top along the far side, and the spacing at both ends.
   struct ColumnEnds {
@@ -429,7 +438,7 @@ class StripMesher {
     int last_top_index = 0;
     auto fan = [&](double s_from, double s_to, int top_from, int top_to, bool to_corner_from,
                    bool to_corner_to) {
-      const double h = chainSpacing(c, 0.5 * (s_from + s_to));
+      const double h = std::min(chainSpacing(c, 0.5 * (s_from + s_to)), arcStep(c, 0.5 * (s_from + s_to)));
       const int pieces = std::max(1, static_cast<int>(std::lround((s_to - s_from) / h)));
       for (int k = 1; k < pieces; ++k) {
         const double s = s_from + (s_to - s_from) * k / pieces;
