@@ -10,6 +10,7 @@
 // (refine.cpp). Linear in the number of triangles: every node is placed by its own strip, no search.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <matmesh/mesh.hpp>
 #include <unordered_map>
 
@@ -284,6 +285,14 @@ class StripMesher {
     return h_[e.v0] + u * (h_[e.v1] - h_[e.v0]);
   }
 
+  // The longest stretch of an arc between two boundary nodes: a quarter turn. A small round hole far
+  // from everything has a spacing longer than its half circle; two subdomains of one segment each
+  // would mesh it as a polygon of two sides, which bounds nothing.
+  double arcStep(const BoundaryChain& c, double s) const {
+    const MatElement& el = axis_.elements[d_.edges[c.edges[c.edgeAt(s)]].element];
+    return el.kind == MatElement::Kind::Arc ? 0.5 * kPi * el.radius : std::numeric_limits<double>::infinity();
+  }
+
   // A column to be: where its bottom is along the boundary, its bottom node (-1: to be made at s), its
   // top node and the index of that top along the far side, and the spacing at both ends.
   struct ColumnEnds {
@@ -350,6 +359,7 @@ class StripMesher {
       // (A sector's far side is its apex twice: its kept ribs once.)
       auto it = i > 0 && tops[i] == tops[i - 1] ? kept.end() : kept.find(tops[i]);
       if (it != kept.end()) {
+        const auto from = static_cast<long>(out.size());
         for (int bottom : it->second) {
           double bs = -1.0;
           if (auto v = vertex_s.find(bottom); v != vertex_s.end()) {
@@ -365,6 +375,11 @@ class StripMesher {
           fixed.push_back(1);
           last_s = std::max(last_s, bs);
         }
+        // Ribs a rule kept from one top (merged pieces fanning to it) in the order of their feet, a to b:
+        // the rules merge from b to a, and when the projected feet fall out of order the columns keep
+        // the order they are pushed in (out of order, two columns would fold or meet at both ends).
+        std::stable_sort(out.begin() + from, out.end(),
+                         [](const ColumnEnds& x, const ColumnEnds& y) { return x.s < y.s; });
       } else if (i > 0 && i < n) {
         const double fs = footOf(tops[i], top_branch[i], last_s);
         out.push_back({fs < 0 ? last_s : fs, -1, tops[i], i, 0.0, top_spacing[i]});
@@ -424,7 +439,7 @@ class StripMesher {
     int last_top_index = 0;
     auto fan = [&](double s_from, double s_to, int top_from, int top_to, bool to_corner_from,
                    bool to_corner_to) {
-      const double h = chainSpacing(c, 0.5 * (s_from + s_to));
+      const double h = std::min(chainSpacing(c, 0.5 * (s_from + s_to)), arcStep(c, 0.5 * (s_from + s_to)));
       const int pieces = std::max(1, static_cast<int>(std::lround((s_to - s_from) / h)));
       for (int k = 1; k < pieces; ++k) {
         const double s = s_from + (s_to - s_from) * k / pieces;
@@ -626,7 +641,11 @@ class StripMesher {
     const size_t first_triangle = mesh_.triangles.size();
     for (size_t c = 0; c + 1 < columns.size(); ++c)
       strip(columns[c], columns[c + 1], s, elementUnder(bottom_s[c], bottom_s[c + 1]));
-    if (folded(first_triangle)) clipSubdomain(s, first_triangle, columns, bottom_s, tops);
+    // Columns whose bottoms are out of order along the boundary (a far side that does not project in
+    // order, e.g. round a whole loop) cross: their strips skip boundary nodes even where no triangle
+    // inverts.
+    const bool crossing = !std::is_sorted(bottom_s.begin(), bottom_s.end());
+    if (crossing || folded(first_triangle)) clipSubdomain(s, first_triangle, columns, bottom_s, tops);
     if (reflex) return;
     // Boundary edges, and the feet made here slide along their chain edge between their neighbours.
     std::vector<size_t> feet;  // column indices of the distinct bottoms
