@@ -501,6 +501,110 @@ class StripMesher {
     return order;
   }
 
+  // A reflex vertex's fan, ring by ring (a spider's web): ring k holds the k-th nodes of the ribs
+  // and of those columns to the far side that are still a spacing apart there, ring 0 the vertex,
+  // the last ring the far side. A column dropped from a ring is dropped from those inside it, so the
+  // vertex meets only a few columns and no triangle there has the fan's angle over its columns.
+  // Neighbouring rings are zipped by the largest-angle rule, as strips are.
+  void meshFan(int s, int vertex, const Column& first, const Column& last, const std::vector<int>& tops,
+               const std::vector<double>& top_spacing) {
+    const Subdomain& sd = d_.subdomains[s];
+    const int m = static_cast<int>(tops.size()) - 1;
+    const int apex = vertexNode(vertex);
+    const Vec2 at = mesh_.nodes[apex];
+    const double h_apex = h_[vertex];
+    int rings = static_cast<int>(std::max(first.size(), last.size())) - 1;
+    for (int j = 1; j < m; ++j)
+      rings = std::max(rings, segmentCount(distance(at, mesh_.nodes[tops[j]]), h_apex, top_spacing[j]));
+    std::vector<std::vector<double>> f(m + 1);
+    for (int j = 1; j < m; ++j) f[j] = gradedFractions(rings, h_apex, top_spacing[j]);
+    auto position = [&](int j, int k) { return at + f[j][k] * (mesh_.nodes[tops[j]] - at); };
+    auto ribNode = [&](const Column& c, int k) {
+      return c[static_cast<size_t>(std::lround(static_cast<double>(k) * (c.size() - 1) / rings))];
+    };
+    // Which columns each ring holds, from the far side in.
+    std::vector<std::vector<int>> held(rings + 1);
+    for (int j = 0; j <= m; ++j) held[rings].push_back(j);
+    for (int k = rings - 1; k >= 1; --k) {
+      Vec2 previous = mesh_.nodes[ribNode(first, k)];
+      const Vec2 end = mesh_.nodes[ribNode(last, k)];
+      held[k].push_back(0);
+      for (int j : held[k + 1]) {
+        if (j == 0 || j == m) continue;
+        const Vec2 p = position(j, k);
+        const double h = h_apex + f[j][k] * (top_spacing[j] - h_apex);
+        if (distance(p, previous) < 0.6 * h || distance(p, end) < 0.6 * h) continue;
+        held[k].push_back(j);
+        previous = p;
+      }
+      held[k].push_back(m);
+    }
+    std::vector<std::vector<int>> ring(rings + 1);
+    ring[0] = {apex};
+    ring[rings] = tops;
+    for (int k = 1; k < rings; ++k) {
+      for (int j : held[k]) {
+        const int node = j == 0   ? ribNode(first, k)
+                         : j == m ? ribNode(last, k)
+                                  : addNode(position(j, k), NodeFreedom::Free);
+        if (ring[k].empty() || ring[k].back() != node) ring[k].push_back(node);
+      }
+    }
+    const size_t first_triangle = mesh_.triangles.size();
+    for (int k = 0; k < rings; ++k) zipRings(ring[k], ring[k + 1], s, sd.element);
+    if (folded(first_triangle)) clipSubdomain(s, first_triangle, {first, last}, {0.0, 0.0}, tops);
+  }
+
+  // Triangulates between ring `in` and the next one out, both from rib a to rib b; they may share
+  // their ends (a rib with fewer nodes than rings).
+  void zipRings(const std::vector<int>& in, const std::vector<int>& out, int s, int element) {
+    if (in.size() == 1) {  // the vertex: a fan to the first ring
+      for (size_t j = 0; j + 1 < out.size(); ++j)
+        if (out[j] != in[0] && out[j + 1] != in[0]) triangle(in[0], out[j + 1], out[j], s, element);
+      return;
+    }
+    const bool shared_a = in.front() == out.front(), shared_b = in.back() == out.back();
+    size_t i = 0, j = 0;
+    if (shared_a) {
+      if (in.size() < 2 || out.size() < 2) return;
+      triangle(in[0], in[1], out[1], s, element);
+      i = j = 1;
+    }
+    const size_t p = in.size() - 1 - (shared_b ? 1 : 0), q = out.size() - 1 - (shared_b ? 1 : 0);
+    if (shared_a && shared_b && in.size() == 2) {  // the two rings are one edge and a path round it
+      for (size_t k = 1; k + 2 < out.size(); ++k) triangle(in[1], out[k + 1], out[k], s, element);
+      return;
+    }
+    // Rings turn corners (a far side of several branches), where the largest-angle rule can run one
+    // ring out ahead of the other: advance the ring whose next node is behind, by the fraction of its
+    // length, unless that triangle would invert and the other not.
+    auto fractions = [this](const std::vector<int>& r) {
+      std::vector<double> t(r.size(), 0.0);
+      for (size_t k = 1; k < r.size(); ++k) t[k] = t[k - 1] + distance(mesh_.nodes[r[k - 1]], mesh_.nodes[r[k]]);
+      for (double& x : t) x /= t.back() > 0 ? t.back() : 1.0;
+      return t;
+    };
+    const std::vector<double> t_in = fractions(in), t_out = fractions(out);
+    while (i < p || j < q) {
+      bool outward = i == p;
+      if (i < p && j < q) {
+        const auto ccw = [&](int a, int b, int c) {
+          return cross(mesh_.nodes[b] - mesh_.nodes[a], mesh_.nodes[c] - mesh_.nodes[a]) > 0;
+        };
+        const bool ok_out = ccw(in[i], out[j + 1], out[j]), ok_in = ccw(in[i], in[i + 1], out[j]);
+        outward = ok_out != ok_in ? ok_out : t_out[j + 1] < t_in[i + 1];
+      }
+      if (outward) {
+        triangle(in[i], out[j + 1], out[j], s, element);
+        ++j;
+      } else {
+        triangle(in[i], in[i + 1], out[j], s, element);
+        ++i;
+      }
+    }
+    if (shared_b && i < in.size() - 1 && j < out.size() - 1) triangle(in[i], in.back(), out[j], s, element);
+  }
+
   bool folded(size_t first_triangle) const {
     for (size_t t = first_triangle; t < mesh_.triangles.size(); ++t) {
       const auto& [a, b, c] = mesh_.triangles[t];
@@ -598,6 +702,10 @@ class StripMesher {
     const Column first = ribColumn(sd.rib_a, va), last = ribColumn(sd.rib_b, vb);
     std::vector<ColumnEnds> inner;
     BoundaryChain chain;
+    if (reflex && first.size() > 1 && last.size() > 1 && tops.size() > 2) {
+      meshFan(s, va, first, last, tops, top_spacing);
+      return;
+    }
     if (reflex) {
       for (size_t i = 1; i + 1 < tops.size(); ++i)
         inner.push_back({0.0, vertexNode(va), tops[i], static_cast<int>(i), h_[va], top_spacing[i]});
