@@ -133,6 +133,21 @@ TEST_CASE("decompose: short branches contracted (Fig. 12), the modified axis ins
   CHECK(killed > 0);
 }
 
+TEST_CASE("mesh: reflex corners' fans are meshed ring by ring, without slivers at the corner") {
+  // A fan of columns all down to the corner gave triangles there with the fan's angle over its many
+  // columns (radius ratio 0.02 at --max-size of 1/240 of the side); ring by ring it keeps its shape.
+  const Shape plate{test::rectangle({0, 0}, {1, 1}),
+                    {test::rectangle({0.2, 0.2}, {0.45, 0.45}), test::rectangle({0.55, 0.55}, {0.8, 0.8})}};
+  for (double h : {0.02, 0.005}) {
+    MeshParams params;
+    params.max_size = h;
+    const Meshed m = meshAndCheck(plate, params, "plate with two square holes, max size " + std::to_string(h));
+    const MeshQuality q = meshQuality(m.mesh);
+    CHECK(q.min_radius_ratio > 0.4);
+    CHECK(q.max_angle_deg < 130);
+  }
+}
+
 TEST_CASE("mesh: squares, regular polygons, discs and rings") {
   meshAndCheck(Shape{test::rectangle({0, 0}, {1, 1}), {}}, {}, "unit square");
   for (int n : {3, 4, 5, 6, 7, 8, 12, 17, 40, 64}) {
