@@ -506,13 +506,13 @@ class StripMesher {
   // the last ring the far side. A column dropped from a ring is dropped from those inside it, so the
   // vertex meets only a few columns and no triangle there has the fan's angle over its columns.
   // Neighbouring rings are zipped by the largest-angle rule, as strips are.
-  void meshFan(int s, int vertex, const Column& first, const Column& last, const std::vector<int>& tops,
-               const std::vector<double>& top_spacing) {
+  // `first` and `last` run from the vertex out, `tops` (the outermost ring) from first's end to last's,
+  // clockwise round the vertex. A convex arc's sector is such a fan too, round the arc's centre.
+  void meshFan(int s, int apex, double h_apex, const Column& first, const Column& last,
+               const std::vector<int>& tops, const std::vector<double>& top_spacing) {
     const Subdomain& sd = d_.subdomains[s];
     const int m = static_cast<int>(tops.size()) - 1;
-    const int apex = vertexNode(vertex);
     const Vec2 at = mesh_.nodes[apex];
-    const double h_apex = h_[vertex];
     int rings = static_cast<int>(std::max(first.size(), last.size())) - 1;
     for (int j = 1; j < m; ++j)
       rings = std::max(rings, segmentCount(distance(at, mesh_.nodes[tops[j]]), h_apex, top_spacing[j]));
@@ -550,9 +550,7 @@ class StripMesher {
         if (ring[k].empty() || ring[k].back() != node) ring[k].push_back(node);
       }
     }
-    const size_t first_triangle = mesh_.triangles.size();
     for (int k = 0; k < rings; ++k) zipRings(ring[k], ring[k + 1], s, sd.element);
-    if (folded(first_triangle)) clipSubdomain(s, first_triangle, {first, last}, {0.0, 0.0}, tops);
   }
 
   // Triangulates between ring `in` and the next one out, both from rib a to rib b; they may share
@@ -703,7 +701,9 @@ class StripMesher {
     std::vector<ColumnEnds> inner;
     BoundaryChain chain;
     if (reflex && first.size() > 1 && last.size() > 1 && tops.size() > 2) {
-      meshFan(s, va, first, last, tops, top_spacing);
+      const size_t first_triangle = mesh_.triangles.size();
+      meshFan(s, vertexNode(va), h_[va], first, last, tops, top_spacing);
+      if (folded(first_triangle)) clipSubdomain(s, first_triangle, {first, last}, {0.0, 0.0}, tops);
       return;
     }
     if (reflex) {
@@ -713,8 +713,12 @@ class StripMesher {
       chain = boundaryChain(sd);
       inner = interiorColumns(sd, chain, tops, top_branch, top_spacing);
     }
+    // A sector (a convex arc's, all its columns up to the centre) is meshed as a fan round the centre:
+    // its columns are only their ends.
+    const bool sector = sd.far.empty() && !reflex && first.size() > 1 && last.size() > 1 && !inner.empty();
     std::vector<Column> columns{first};
     std::vector<double> bottom_s{0.0};
+    std::vector<double> bottom_h{sd.rib_a >= 0 ? ribSpacing(sd.rib_a, false) : 0.0};
     const int m = static_cast<int>(inner.size()) + 1;
     const int k = static_cast<int>(first.size()), l = static_cast<int>(last.size());
     // A column between the same two nodes as the one before it (a fan's foot on a kept rib's, a kept
@@ -731,24 +735,41 @@ class StripMesher {
       const int own = !reflex && chain.total() >= length
                           ? segmentCount(length, c.hb > 0 ? c.hb : c.ht, c.ht) + 1
                           : 0;
-      columns.push_back(column(c.bottom, c.top, std::max({2, equation11(i, m, k, l), own}), c.hb, c.ht));
+      columns.push_back(column(c.bottom, c.top, sector ? 2 : std::max({2, equation11(i, m, k, l), own}), c.hb, c.ht));
       bottom_s.push_back(c.s);
+      bottom_h.push_back(c.hb);
     }
     if (columns.size() > 1 && same(columns.back(), last.front(), last.back())) {
       unused_ = unused_ || columns.back().size() > 2;  // its nodes are dropped before improving
       columns.pop_back();
       bottom_s.pop_back();
+      bottom_h.pop_back();
     }
     columns.push_back(last);
     bottom_s.push_back(reflex ? 0.0 : chain.total());
+    bottom_h.push_back(sd.rib_b >= 0 ? ribSpacing(sd.rib_b, false) : 0.0);
     // The element under a stretch of the boundary: that of the chain edge under its middle.
     auto elementUnder = [&](double s0, double s1) {
       if (reflex) return sd.element;
       return d_.edges[chain.edges[chain.edgeAt(0.5 * (s0 + s1))]].element;
     };
     const size_t first_triangle = mesh_.triangles.size();
-    for (size_t c = 0; c + 1 < columns.size(); ++c)
-      strip(columns[c], columns[c + 1], s, elementUnder(bottom_s[c], bottom_s[c + 1]));
+    if (sector) {
+      // Out from the centre: rib b, the bottoms from b to a (clockwise round it), rib a.
+      std::vector<int> outer;
+      std::vector<double> outer_h;
+      const std::vector<size_t> order = alongBoundary(bottom_s);
+      for (auto it = order.rbegin(); it != order.rend(); ++it) {
+        if (!outer.empty() && outer.back() == columns[*it].front()) continue;
+        outer.push_back(columns[*it].front());
+        outer_h.push_back(bottom_h[*it]);
+      }
+      const Column from_b(last.rbegin(), last.rend()), from_a(first.rbegin(), first.rend());
+      meshFan(s, first.back(), h_[d_.edges[sd.rib_a].v0], from_b, from_a, outer, outer_h);
+    } else {
+      for (size_t c = 0; c + 1 < columns.size(); ++c)
+        strip(columns[c], columns[c + 1], s, elementUnder(bottom_s[c], bottom_s[c + 1]));
+    }
     // Columns whose bottoms are out of order along the boundary (a far side that does not project in
     // order, e.g. round a whole loop) cross: their strips skip boundary nodes even where no triangle
     // inverts.
