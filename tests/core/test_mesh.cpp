@@ -141,7 +141,8 @@ TEST_CASE("mesh: reflex corners' fans are meshed ring by ring, without slivers a
   for (double h : {0.02, 0.005}) {
     MeshParams params;
     params.max_size = h;
-    const Meshed m = meshAndCheck(plate, params, "plate with two square holes, max size " + std::to_string(h));
+    const Meshed m =
+        meshAndCheck(plate, params, "plate with two square holes, max size " + std::to_string(h));
     const MeshQuality q = meshQuality(m.mesh);
     CHECK(q.min_radius_ratio > 0.4);
     CHECK(q.max_angle_deg < 130);
@@ -161,8 +162,9 @@ TEST_CASE("mesh: squares, regular polygons, discs and rings") {
                "square with a disc hole");
   // All of the outer loop's joints are artificial and its pieces narrow: one subdomain round the whole
   // ring, whose far side does not project onto the boundary in order (its columns cross).
-  meshAndCheck(Shape{test::regularPolygon({0, 0}, 1, 194), {test::regularPolygon({0, 0}, 0.5, 194, kPi / 194)}},
-               {}, "194-gon ring");
+  meshAndCheck(
+      Shape{test::regularPolygon({0, 0}, 1, 194), {test::regularPolygon({0, 0}, 0.5, 194, kPi / 194)}}, {},
+      "194-gon ring");
   // A round hole small against the spacing round it: each of its two subdomains' halves of the circle
   // was one segment, a hole of two sides.
   for (double r : {0.1, 0.5})
@@ -209,9 +211,9 @@ Shape wavyStar(int n, uint32_t seed) {
   for (int i = 0; i < n; ++i) {
     const double a = step * (i + 0.2 * u(rng));
     const double r = 0.5 * (1 + 0.3 * std::cos(7 * a)) * (1 + 0.25 * step * u(rng));
-    points.push_back(Vec2{std::round(grid / 2 + scale * r * std::cos(a)),
-                          std::round(grid / 2 + scale * r * std::sin(a))} /
-                     grid);
+    points.push_back(
+        Vec2{std::round(grid / 2 + scale * r * std::cos(a)), std::round(grid / 2 + scale * r * std::sin(a))} /
+        grid);
   }
   for (int i = 0; i < n; ++i) loop.elements.push_back(Line{points[i], points[(i + 1) % n]});
   return Shape{loop, {}};

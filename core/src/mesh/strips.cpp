@@ -578,7 +578,8 @@ class StripMesher {
     // length, unless that triangle would invert and the other not.
     auto fractions = [this](const std::vector<int>& r) {
       std::vector<double> t(r.size(), 0.0);
-      for (size_t k = 1; k < r.size(); ++k) t[k] = t[k - 1] + distance(mesh_.nodes[r[k - 1]], mesh_.nodes[r[k]]);
+      for (size_t k = 1; k < r.size(); ++k)
+        t[k] = t[k - 1] + distance(mesh_.nodes[r[k - 1]], mesh_.nodes[r[k]]);
       for (double& x : t) x /= t.back() > 0 ? t.back() : 1.0;
       return t;
     };
@@ -732,10 +733,10 @@ class StripMesher {
       // at its ribs) never coarser than the column's own spacing. A narrow one keeps (11): nodes up
       // its long columns would only cut it into slivers.
       const double length = distance(mesh_.nodes[c.bottom], mesh_.nodes[c.top]);
-      const int own = !reflex && chain.total() >= length
-                          ? segmentCount(length, c.hb > 0 ? c.hb : c.ht, c.ht) + 1
-                          : 0;
-      columns.push_back(column(c.bottom, c.top, sector ? 2 : std::max({2, equation11(i, m, k, l), own}), c.hb, c.ht));
+      const int own =
+          !reflex && chain.total() >= length ? segmentCount(length, c.hb > 0 ? c.hb : c.ht, c.ht) + 1 : 0;
+      columns.push_back(
+          column(c.bottom, c.top, sector ? 2 : std::max({2, equation11(i, m, k, l), own}), c.hb, c.ht));
       bottom_s.push_back(c.s);
       bottom_h.push_back(c.hb);
     }
