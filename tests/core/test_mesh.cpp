@@ -94,7 +94,7 @@ TEST_CASE("mesh: glyph outlines and CAD drawings mesh into valid conforming mesh
     for (const auto& entry :
          std::filesystem::directory_iterator(std::string(MATMESH_TEST_DATA) + "/" + folder)) {
       const std::string ext = entry.path().extension().string();
-      if (ext != ".svg" && ext != ".dxf") continue;
+      if (ext != ".svg" && ext != ".dxf" && !(ext == ".json" && std::string(folder) == "mesh")) continue;
       const pipeline::Result loaded = test::prepareFile(entry.path().string());
       REQUIRE(loaded.ok());
       for (size_t k = 0; k < loaded.regions.size(); ++k)

@@ -152,11 +152,14 @@ class Builder {
     // Relative to the rib as well: at a nearly flat joint the bisector leaves the vertex within an
     // angle of the normal that no absolute length catches, and a foot a hair off the vertex would cut
     // a sliver of the region that no subdomain holds. With the rules, a foot within 1/20 of its rib
-    // (and a quarter of its element) from the vertex goes to the vertex, the rib turning by at most
-    // 3°: a boundary node that near a joint only makes slivers.
+    // (and a quarter of its line) from the vertex goes to the vertex, the rib turning by at most 3°: a
+    // boundary node that near a joint only makes slivers. (Not on arcs: a rib off the radius of a
+    // concave arc can cross its neighbour.)
     const double rib_length = distance(p, elementPoint(e, u));
     const double snap = std::max({this->snap(), 1e-4 * rib_length,
-                                  params_.merge_narrow ? std::min(0.05 * rib_length, 0.25 * len) : 0.0});
+                                  params_.merge_narrow && (e.kind == MatElement::Kind::Line || e.ccw)
+                                      ? std::min(0.02 * rib_length, 0.25 * len)
+                                      : 0.0});
     if (u * len <= snap) return {0.0, pointVertex(first)};
     if ((1.0 - u) * len <= snap) return {1.0, pointVertex(last)};
     if (!make) return {u, -1};

@@ -630,13 +630,18 @@ class StripMesher {
     for (int node : ring) polygon.push_back(mesh_.nodes[node]);
     const std::vector<std::array<int, 3>> ears = detail::clipEars(polygon);
     if (ears.empty()) return;  // not simple either: the mesh's own check reports the strips
+    dropTriangles(first_triangle);
+    for (const auto& [a, b, c] : ears) triangle(ring[a], ring[b], ring[c], s, d_.subdomains[s].element);
+  }
+
+  // Takes back the triangles from first_triangle on; their free nodes are dropped before improving.
+  void dropTriangles(size_t first_triangle) {
     for (size_t t = first_triangle; t < mesh_.triangles.size(); ++t)
       for (int node : mesh_.triangles[t])
         if (motion_.freedom[node] == NodeFreedom::Free) unused_ = true;
     mesh_.triangles.resize(first_triangle);
     mesh_.triangle_subdomain.resize(first_triangle);
     mesh_.triangle_element.resize(first_triangle);
-    for (const auto& [a, b, c] : ears) triangle(ring[a], ring[b], ring[c], s, d_.subdomains[s].element);
   }
 
   // Drops the nodes no triangle uses (a clipped subdomain's column nodes), renumbering the rest.
@@ -704,8 +709,9 @@ class StripMesher {
     if (reflex && first.size() > 1 && last.size() > 1 && tops.size() > 2) {
       const size_t first_triangle = mesh_.triangles.size();
       meshFan(s, vertexNode(va), h_[va], first, last, tops, top_spacing);
-      if (folded(first_triangle)) clipSubdomain(s, first_triangle, {first, last}, {0.0, 0.0}, tops);
-      return;
+      if (!folded(first_triangle)) return;
+      // A far side not in view of the vertex all along folds the rings: the strips instead.
+      dropTriangles(first_triangle);
     }
     if (reflex) {
       for (size_t i = 1; i + 1 < tops.size(); ++i)
