@@ -367,8 +367,7 @@ class Builder {
   // thin, it is then a piece with no boundary, as at a reflex vertex: were it dropped, the two ribs to
   // the vertex would be two edges with a gap between them in the mesh.
   bool triangleOver(int foot, int top_a, int top_b) const {
-    const Vec2 f = d_.vertices[foot].position;
-    return cross(d_.vertices[top_b].position - f, d_.vertices[top_a].position - f) > 0.0;
+    return orient(d_.vertices[foot].position, d_.vertices[top_b].position, d_.vertices[top_a].position) > 0;
   }
 
   // Whether half-edge `he` is the Voronoi edge at a joint inside the chain (between members i and i + 1,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "../geometry/segment_sweep.hpp"
 #include "piece.hpp"
 
 namespace matmesh::detail {
@@ -58,25 +59,12 @@ double signedArea(const std::vector<Vec2>& ring) {
   return 0.5 * twice;
 }
 
-// Whether two sides of the polygon that are not neighbours meet (touching counts).
+// Whether the polygon's sides meet anywhere but at the corners they share (segmentsMeet's sweep).
 bool crossesItself(const std::vector<Vec2>& ring) {
-  const size_t n = ring.size();
-  auto orient = [](Vec2 a, Vec2 b, Vec2 c) {
-    const double o = cross(b - a, c - a);
-    return (o > 0) - (o < 0);
-  };
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 a = ring[i], b = ring[(i + 1) % n];
-    for (size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // neighbours across the start
-      const Vec2 c = ring[j], e = ring[(j + 1) % n];
-      if (std::max(a.x, b.x) < std::min(c.x, e.x) || std::max(c.x, e.x) < std::min(a.x, b.x) ||
-          std::max(a.y, b.y) < std::min(c.y, e.y) || std::max(c.y, e.y) < std::min(a.y, b.y))
-        continue;
-      if (orient(a, b, c) * orient(a, b, e) <= 0 && orient(c, e, a) * orient(c, e, b) <= 0) return true;
-    }
-  }
-  return false;
+  std::vector<std::pair<Vec2, Vec2>> sides;
+  for (size_t i = 0; i < ring.size(); ++i)
+    if (ring[i] != ring[(i + 1) % ring.size()]) sides.push_back({ring[i], ring[(i + 1) % ring.size()]});
+  return segmentsMeet(sides);
 }
 
 // Whether a vertex on the sides of s is in a cluster.

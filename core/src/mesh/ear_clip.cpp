@@ -11,8 +11,6 @@ namespace matmesh::detail {
 
 namespace {
 
-double orient(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
-
 // Whether p lies in the closed triangle abc (counter-clockwise).
 bool inTriangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
   return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;

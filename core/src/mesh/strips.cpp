@@ -163,6 +163,9 @@ class StripMesher {
     return top ? e.spacing.front() : e.spacing.back();
   }
 
+  // Whether nodes a, b, c turn counter-clockwise, strictly (the exact predicate).
+  bool ccw(int a, int b, int c) const { return orient(mesh_.nodes[a], mesh_.nodes[b], mesh_.nodes[c]) > 0; }
+
   void triangle(int a, int b, int c, int subdomain, int element) {
     mesh_.triangles.push_back({a, b, c});
     mesh_.triangle_subdomain.push_back(subdomain);
@@ -188,9 +191,6 @@ class StripMesher {
       bool right = i == p;
       if (i < p && j < q) {
         // Of the two, never an inverted one when the other is not (a strip bent by a curved far side).
-        const auto ccw = [&](int a, int b, int c) {
-          return cross(mesh_.nodes[b] - mesh_.nodes[a], mesh_.nodes[c] - mesh_.nodes[a]) > 0;
-        };
         const bool ok_r = ccw(l[i], r[j], r[j + 1]), ok_l = ccw(l[i], r[j], l[i + 1]);
         const double up_r = maxAngleOf(mesh_, l[i], r[j], r[j + 1]);
         const double up_l = maxAngleOf(mesh_, l[i], r[j], l[i + 1]);
@@ -587,9 +587,6 @@ class StripMesher {
     while (i < p || j < q) {
       bool outward = i == p;
       if (i < p && j < q) {
-        const auto ccw = [&](int a, int b, int c) {
-          return cross(mesh_.nodes[b] - mesh_.nodes[a], mesh_.nodes[c] - mesh_.nodes[a]) > 0;
-        };
         const bool ok_out = ccw(in[i], out[j + 1], out[j]), ok_in = ccw(in[i], in[i + 1], out[j]);
         outward = ok_out != ok_in ? ok_out : t_out[j + 1] < t_in[i + 1];
       }
@@ -607,7 +604,7 @@ class StripMesher {
   bool folded(size_t first_triangle) const {
     for (size_t t = first_triangle; t < mesh_.triangles.size(); ++t) {
       const auto& [a, b, c] = mesh_.triangles[t];
-      if (cross(mesh_.nodes[b] - mesh_.nodes[a], mesh_.nodes[c] - mesh_.nodes[a]) <= 0) return true;
+      if (!ccw(a, b, c)) return true;
     }
     return false;
   }
